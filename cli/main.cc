@@ -1,0 +1,35 @@
+// f2s: the function2scene command line. Dispatches to one function per
+// subcommand; only here are input errors caught, printed as one line, and
+// turned into exit code 2.
+#include <iostream>
+
+#include "cli/commands.h"
+#include "dsl/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace f2s::cli;
+  CLI::App app{"f2s: furniture layout from functional constraints (Function2Scene, numeric engine)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "f2s 0.1.0");
+  int exit_code = kExitOk;
+  RegisterValidate(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  } catch (const f2s::InputError& e) {
+    std::cerr << "f2s: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "f2s: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return exit_code;
+}

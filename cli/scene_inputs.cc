@@ -1,0 +1,20 @@
+#include "cli/scene_inputs.h"
+
+#include "dsl/constraints_io.h"
+#include "dsl/scene_io.h"
+
+namespace f2s::cli {
+
+Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path) {
+  Inputs in;
+  in.scene_path = scene_path;
+  in.scene = LoadScene(scene_path);
+  in.room = BuildRoom(in.scene, scene_path);
+  if (!constraints_path.empty()) {
+    in.constraints = LoadConstraints(constraints_path);
+    BindToScene(*in.constraints, in.scene);
+  }
+  return in;
+}
+
+}  // namespace f2s::cli

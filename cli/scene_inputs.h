@@ -1,0 +1,26 @@
+#pragma once
+// Loading the (scene, constraints) pair every command takes: the scene from
+// the command line or from the constraint file's "scene" key, both
+// validated and bound together.
+#include <optional>
+#include <string>
+
+#include "dsl/constraints.h"
+#include "dsl/room.h"
+#include "dsl/scene.h"
+
+namespace f2s::cli {
+
+struct Inputs {
+  std::string scene_path;
+  Scene scene;
+  RoomModel room;
+  std::optional<ConstraintSet> constraints;
+};
+
+// `constraints_path` may be empty. A scene path that ends in
+// "constraints.json"-style content is not guessed: the first positional
+// argument is always the scene.
+Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path);
+
+}  // namespace f2s::cli

@@ -1,0 +1,3 @@
+f2s_library(geometry
+  SOURCES distance.cc polygon.cc
+  DEPS Eigen3::Eigen)

@@ -1,0 +1,72 @@
+#pragma once
+// Penetration depth by separating axes, templated on the scalar type so the
+// same code is the exact measure (double, eps = 0) and the Ceres residual
+// (Jets, smoothed radii).
+//
+//   depth(A, B) = min over axes n of  r_A(n) + r_B(n) - |(c_B - c_A) . n|
+//
+// positive when the shapes overlap (the translation needed to separate them
+// along the best axis), negative when separated (then -depth is a lower bound
+// on the gap along that axis).
+#include <vector>
+
+#include "geometry/box.h"
+#include "geometry/smooth.h"
+
+namespace f2s {
+
+template <typename T>
+T BoxRadiusAlong(const Box2<T>& b, const Vec2T<T>& n, double eps) {
+  Vec2T<T> ax = b.pose.right(), az = b.pose.front();
+  if (eps > 0)
+    return b.half_w * SmoothAbs(T(ax.dot(n)), eps) + b.half_d * SmoothAbs(T(az.dot(n)), eps);
+  using std::abs;
+  return b.half_w * abs(ax.dot(n)) + b.half_d * abs(az.dot(n));
+}
+
+template <typename T>
+T BoxBoxPenetration(const Box2<T>& a, const Box2<T>& b, double eps = 0.0) {
+  using std::abs;
+  const Vec2T<T> axes[4] = {a.pose.right(), a.pose.front(), b.pose.right(), b.pose.front()};
+  Vec2T<T> d = b.pose.center() - a.pose.center();
+  T best = T(0);
+  for (int i = 0; i < 4; ++i) {
+    T proj = d.dot(axes[i]);
+    T dist = eps > 0 ? SmoothAbs(proj, eps) : T(abs(proj));
+    T overlap = BoxRadiusAlong(a, axes[i], eps) + BoxRadiusAlong(b, axes[i], eps) - dist;
+    if (i == 0 || overlap < best) best = overlap;
+  }
+  return best;
+}
+
+// General convex polygons (vertices in either winding).
+template <typename T>
+T ConvexPenetration(const std::vector<Vec2T<T>>& a, const std::vector<Vec2T<T>>& b) {
+  using std::sqrt;
+  T best = T(1e30);
+  auto test_axes = [&](const std::vector<Vec2T<T>>& p) {
+    for (size_t i = 0; i < p.size(); ++i) {
+      Vec2T<T> e = p[(i + 1) % p.size()] - p[i];
+      T len = sqrt(e.squaredNorm() + T(1e-18));
+      Vec2T<T> n(-e.y() / len, e.x() / len);
+      T amin = a[0].dot(n), amax = amin, bmin = b[0].dot(n), bmax = bmin;
+      for (const auto& v : a) { T s = v.dot(n); if (s < amin) amin = s; if (s > amax) amax = s; }
+      for (const auto& v : b) { T s = v.dot(n); if (s < bmin) bmin = s; if (s > bmax) bmax = s; }
+      T hi = amax < bmax ? amax : bmax;
+      T lo = amin > bmin ? amin : bmin;
+      T overlap = hi - lo;
+      if (overlap < best) best = overlap;
+    }
+  };
+  test_axes(a);
+  test_axes(b);
+  return best;
+}
+
+template <typename T>
+std::vector<Vec2T<T>> BoxPolygon(const Box2<T>& b) {
+  auto c = b.Corners();
+  return {c[0], c[1], c[2], c[3]};
+}
+
+}  // namespace f2s
