@@ -11,5 +11,6 @@ constexpr int kExitUnmet = 1;
 constexpr int kExitBadInput = 2;
 
 void RegisterValidate(CLI::App& app, int* exit_code);
+void RegisterCheck(CLI::App& app, int* exit_code);
 
 }  // namespace f2s::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "f2s 0.1.0");
   int exit_code = kExitOk;
   RegisterValidate(app, &exit_code);
+  RegisterCheck(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,38 @@
+#pragma once
+// What an exact check returns: the measured value against the threshold,
+// pass or fail, the margin and the offending items, for one constraint in
+// one mode. The same record feeds reports, the repair loop and the solver's
+// acceptance test.
+#include <string>
+#include <vector>
+
+#include "dsl/json_view.h"
+
+namespace f2s {
+
+enum class CheckStatus { kPass, kFail, kSkipped };
+const char* ToString(CheckStatus s);
+
+struct CheckResult {
+  std::string id, kind, criterion, mode;
+  int tier = 1;
+  double weight = 1;
+  CheckStatus status = CheckStatus::kPass;
+  double measured = 0, threshold = 0;
+  std::string relation = "<=";  // measured <= threshold, ">=", or "in" [lo, hi]
+  double threshold_hi = 0;      // for "in"
+  std::string unit = "m";
+  // How far inside the threshold (>= 0 passes); the violation when negative.
+  double margin = 0;
+  std::vector<std::string> offenders;
+  std::string detail;
+  Json data = Json::object();   // kind-specific: path, bottleneck, ratios...
+
+  bool pass() const { return status == CheckStatus::kPass; }
+  bool fail() const { return status == CheckStatus::kFail; }
+  double violation() const { return status == CheckStatus::kFail ? std::max(0.0, -margin) : 0.0; }
+};
+
+Json ToJson(const CheckResult& r);
+
+}  // namespace f2s

@@ -1,0 +1,45 @@
+#pragma once
+// Shared pieces of the exact checks: starting and finishing a result,
+// resolving selectors to items, points and path ends, zone geometry.
+#include <set>
+#include <string>
+#include <vector>
+
+#include "checks/check_context.h"
+#include "checks/check_result.h"
+
+namespace f2s {
+
+// "Free" means a penetration of at most this much (0.1 mm).
+constexpr double kContactTolerance = 1e-4;
+
+CheckResult BeginResult(const Constraint& c, const CheckContext& ctx);
+// Sets measured, threshold, relation, margin and status.
+void FinishAtMost(CheckResult* r, double measured, double threshold, double tol = kContactTolerance);
+void FinishAtLeast(CheckResult* r, double measured, double threshold, double tol = kContactTolerance);
+void FinishWithin(CheckResult* r, double measured, double lo, double hi, double tol = kContactTolerance);
+void AddOffender(CheckResult* r, const std::string& name);
+
+std::vector<int> TargetItems(const Constraint& c, const std::string& key, const CheckContext& ctx,
+                             const std::string& default_selector = "all");
+
+// A selector as one point: an item's footprint centre, a door's approach
+// point 0.5 m inside, a window's centre on the inner face, a zone's centre.
+bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out);
+// A selector as a path end for a disc of diameter `width` (spec: door
+// segment across the width at depth w/2 + 1 cm; an item's access side at
+// depth max(0.3, w/2 + 1 cm); a zone within 0.3 m of its geometry).
+PathEnd SelectorPathEnd(const Selector& s, const CheckContext& ctx, double width);
+// The access segments of an item (front; axial: front and back; symmetric: all sides).
+PathEnd ItemAccessEnd(int item, const CheckContext& ctx, double depth);
+// Front-face midpoint of an item (the workflow access point).
+Vec2 ItemAccessPoint(int item, const CheckContext& ctx);
+
+// Zone geometry: the convex hull of its cluster's footprints in this mode.
+std::vector<Vec2> ZoneHull(const Zone& z, const CheckContext& ctx);
+// A selector's footprint polygon (item, zone hull); empty for points.
+std::vector<std::vector<Vec2>> SelectorShapes(const Selector& s, const CheckContext& ctx);
+
+std::string Fmt(double v, int precision = 3);
+
+}  // namespace f2s

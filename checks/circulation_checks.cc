@@ -1,0 +1,151 @@
+// E1, E2, A2: paths, sightlines, clearance boxes and use faces.
+#include <algorithm>
+#include <cmath>
+
+#include "checks/check_util.h"
+#include "checks/checks.h"
+#include "dsl/resolve.h"
+#include "geometry/distance.h"
+#include "geometry/free_space.h"
+#include "geometry/sat.h"
+
+namespace f2s {
+
+namespace {
+PathEnd CombinedEnd(const std::vector<Selector>& sels, const CheckContext& ctx, double width) {
+  PathEnd e;
+  for (const auto& s : sels) {
+    PathEnd one = SelectorPathEnd(s, ctx, width);
+    e.segments.insert(e.segments.end(), one.segments.begin(), one.segments.end());
+  }
+  return e;
+}
+Json PointJson(const Vec2& p) { return Json::array({p.x(), p.y()}); }
+}  // namespace
+
+CheckResult CheckPathClearance(const Constraint& c, const CheckContext& ctx) {
+  CheckResult r = BeginResult(c, ctx);
+  double w = c.Num("min_width_m");
+  PathEnd s = CombinedEnd(c.Sel("from"), ctx, w), t = CombinedEnd(c.Sel("to"), ctx, w);
+  if (s.segments.empty() || t.segments.empty()) {
+    r.status = CheckStatus::kSkipped;
+    r.detail = "a path end resolves to nothing";
+    return r;
+  }
+  ClearanceReport rep = ctx.Clearance().Analyze(s, t, w, true);
+  double measured = rep.connected ? std::max(rep.max_width, w) : std::min(rep.max_width, w - 1e-3);
+  FinishAtLeast(&r, measured, w, 0.0);
+  r.status = rep.connected ? CheckStatus::kPass : CheckStatus::kFail;
+  for (int id : rep.bottleneck_ids)
+    if (!rep.connected || rep.max_width < w + 0.05) AddOffender(&r, id >= 0 ? ctx.Name(id) : id == -1 ? "wall" : "radiator");
+  Json path = Json::array();
+  for (const auto& p : rep.path) path.push_back(PointJson(p));
+  r.data = {{"max_width_m", rep.max_width}, {"bottleneck", PointJson(rep.bottleneck)}, {"path", path},
+            {"path_length_m", rep.path_length}};
+  r.detail = rep.connected ? "clear width " + Fmt(rep.max_width) + " m, path " + Fmt(rep.path_length, 2) + " m"
+                           : "no path at " + Fmt(w) + " m; widest passage " + Fmt(rep.max_width) + " m, bottleneck at (" +
+                                 Fmt(rep.bottleneck.x(), 2) + ", " + Fmt(rep.bottleneck.y(), 2) + ")";
+  return r;
+}
+
+CheckResult CheckSightline(const Constraint& c, const CheckContext& ctx) {
+  CheckResult r = BeginResult(c, ctx);
+  Vec2 a, b;
+  bool ok = !c.Sel("from").empty() && !c.Sel("to").empty() && SelectorPoint(c.Sel("from")[0], ctx, &a) &&
+            SelectorPoint(c.Sel("to")[0], ctx, &b);
+  if (!ok) {
+    r.status = CheckStatus::kSkipped;
+    r.detail = "an end resolves to nothing";
+    return r;
+  }
+  std::vector<int> ends = ResolveItems(c.Sel("from"), ctx.scene, ctx.set);
+  for (int i : ResolveItems(c.Sel("to"), ctx.scene, ctx.set)) ends.push_back(i);
+  for (int& i : ends) i = ctx.SupportRoot(i);
+  double h = c.Num("height_m");
+  double blocked = 0;
+  for (const auto& g : ctx.layout.items) {
+    if (std::find(ends.begin(), ends.end(), ctx.SupportRoot(g.index)) != ends.end()) continue;
+    if (g.bottom > h || g.top < h || ctx.scene.furniture[g.index].category == "rug") continue;
+    double len = SegmentLengthInConvex(a, b, ctx.Footprint(g.index));
+    if (len > 1e-6) {
+      blocked += len;
+      AddOffender(&r, ctx.Name(g.index));
+    }
+  }
+  r.data = {{"from", PointJson(a)}, {"to", PointJson(b)}, {"blocked_length_m", blocked}};
+  if (c.Flag("clear")) {
+    FinishAtMost(&r, blocked, 0.0);
+    r.detail = r.pass() ? "sightline clear at " + Fmt(h, 2) + " m" : "sightline blocked over " + Fmt(blocked) + " m";
+  } else {
+    FinishAtLeast(&r, blocked, 0.05, 0.0);
+    r.detail = r.pass() ? "view screened over " + Fmt(blocked) + " m" : "nothing screens the view";
+  }
+  return r;
+}
+
+CheckResult CheckClearanceZone(const Constraint& c, const CheckContext& ctx) {
+  CheckResult r = BeginResult(c, ctx);
+  std::string side_name = c.Str("side", "front");
+  Side side = side_name == "front" ? Side::kFront : side_name == "back" ? Side::kBack : side_name == "right" ? Side::kRight : Side::kLeft;
+  std::vector<int> allowed = c.HasSel("allow") ? ResolveItems(c.Sel("allow"), ctx.scene, ctx.set) : std::vector<int>{};
+  double width = c.HasNum("width_m") ? c.Num("width_m") : 0.0;
+  double worst = 0;
+  Json zones = Json::array();
+  for (int i : TargetItems(c, "targets", ctx, "")) {
+    int root = ctx.SupportRoot(i);
+    Box zone = SideBox(ctx.layout.items[root].box, side, c.Num("depth_m"), width);
+    auto poly = BoxPolygon(zone);
+    double d = BoxOutsideDepth(zone, ctx.room.floor);
+    if (d > kContactTolerance) AddOffender(&r, "wall");
+    for (const auto& [id, fp] : ctx.Obstacles()) {
+      if (id == root || (id >= 0 && ctx.SupportRoot(id) == root)) continue;
+      if (id >= 0 && std::find(allowed.begin(), allowed.end(), id) != allowed.end()) continue;
+      double p = ConvexPenetration<double>(poly, fp);
+      if (p > kContactTolerance) AddOffender(&r, id >= 0 ? ctx.Name(id) : "radiator");
+      d = std::max(d, p);
+    }
+    Json corners = Json::array();
+    for (const auto& q : poly) corners.push_back({q.x(), q.y()});
+    zones.push_back({{"item", ctx.Name(i)}, {"intrusion_m", d}, {"box", corners}});
+    worst = std::max(worst, d);
+  }
+  r.data["zones"] = zones;
+  FinishAtMost(&r, worst, 0.0);
+  r.detail = r.pass() ? side_name + " clearance free" : "clearance box intruded by " + Fmt(worst) + " m";
+  return r;
+}
+
+CheckResult CheckUseFaceOpen(const Constraint& c, const CheckContext& ctx) {
+  CheckResult r = BeginResult(c, ctx);
+  double worst = 0;
+  std::vector<ConvexPolygon> obstacles;
+  for (auto& [id, poly] : ctx.Obstacles()) obstacles.push_back(poly);
+  Json parts = Json::array();
+  for (int i : TargetItems(c, "targets", ctx, "")) {
+    const Item& it = ctx.scene.furniture[i];
+    const ItemGeom& g = ctx.layout.items[i];
+    if (it.orientation == Orientation::kSymmetric) continue;
+    // Centroid of the open floor around the item (footprints removed).
+    std::vector<ConvexPolygon> obs = obstacles;
+    obs.push_back(ctx.Footprint(i));
+    double radius = c.Num("radius_m") + std::max(g.box.half_w, g.box.half_d);
+    FreeRegion free = FreeArea(ctx.room.floor, DiscPolygon(g.box.pose.center(), radius, 24), obs);
+    double err = 180;
+    if (free.area > 1e-6) {
+      Vec2 d = free.centroid - g.box.pose.center();
+      err = d.norm() < 1e-9 ? 0 : AngleDiffDeg(g.facing, DirToBearing(d));
+      if (it.orientation == Orientation::kAxial) err = std::min(err, 180.0 - err);
+    }
+    parts.push_back({{"item", it.name}, {"angle_deg", err}, {"open_centroid", {free.centroid.x(), free.centroid.y()}}});
+    if (err > c.Num("angle_deg")) AddOffender(&r, it.name);
+    worst = std::max(worst, err);
+  }
+  r.data["items"] = parts;
+  FinishAtMost(&r, worst, c.Num("angle_deg"), 1e-6);
+  r.unit = "deg";
+  r.margin = DegToRad(r.margin);
+  r.detail = "largest angle between a use face and the open floor " + Fmt(worst, 1) + " deg";
+  return r;
+}
+
+}  // namespace f2s

@@ -1,0 +1,42 @@
+// f2s check SCENE CONSTRAINTS [--mode M] [--json report.json]
+#include <iostream>
+
+#include "checks/evaluate.h"
+#include "cli/commands.h"
+#include "cli/report_table.h"
+#include "cli/scene_inputs.h"
+#include "dsl/scene_io.h"
+
+namespace f2s::cli {
+
+void RegisterCheck(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand("check", "Run every exact check; exit 0 when all T1 constraints pass in every mode");
+  auto scene = std::make_shared<std::string>();
+  auto constraints = std::make_shared<std::string>();
+  auto mode = std::make_shared<std::string>();
+  auto json = std::make_shared<std::string>();
+  auto failures = std::make_shared<bool>(false);
+  cmd->add_option("scene", *scene, "scene file")->required();
+  cmd->add_option("constraints", *constraints, "constraint file")->required();
+  cmd->add_option("--mode", *mode, "check one mode only");
+  cmd->add_option("--json", *json, "write the report as JSON (schema in docs/report.md)");
+  cmd->add_flag("--failures", *failures, "list failing constraints only");
+  cmd->callback([=]() {
+    Inputs in = LoadInputs(*scene, *constraints);
+    if (!mode->empty() && !in.constraints->FindMode(*mode))
+      throw InputError(*constraints, "/modes", "no mode \"" + *mode + "\"");
+    EvaluateOptions opt;
+    opt.only_mode = *mode;
+    Evaluation e = Evaluate(in.scene, in.room, *in.constraints, opt);
+    PrintEvaluation(e, std::cout, *failures);
+    PrintTierSummary(e, std::cout);
+    if (!json->empty()) {
+      Json report = {{"format", "function2scene/report@1"}, {"scene", *scene}, {"constraints", *constraints},
+                     {"evaluation", ToJson(e)}};
+      WriteFileAtomically(*json, report.dump(1) + "\n");
+    }
+    *exit_code = e.t1_all_pass() ? kExitOk : kExitUnmet;
+  });
+}
+
+}  // namespace f2s::cli

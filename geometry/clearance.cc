@@ -1,0 +1,388 @@
+#include "geometry/clearance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+
+#include "geometry/distance.h"
+
+namespace f2s {
+
+namespace {
+
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool ProperCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  double d1 = Cross(d - c, a - c), d2 = Cross(d - c, b - c);
+  double d3 = Cross(b - a, c - a), d4 = Cross(b - a, d - a);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+std::vector<Vec2> Ccw(std::vector<Vec2> p) {
+  double a = 0;
+  for (size_t i = 0; i < p.size(); ++i) a += Cross(p[i], p[(i + 1) % p.size()]);
+  if (a < 0) std::reverse(p.begin(), p.end());
+  return p;
+}
+
+// Distance between a site and a segment (sites: convex polygons or segments).
+double SegmentSiteDistance(const Vec2& a, const Vec2& b, const std::vector<Vec2>& site) {
+  if (site.size() == 2) return SegmentSegmentDistance(a, b, site[0], site[1]);
+  if (PointInConvex(a, site) || PointInConvex(b, site)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < site.size(); ++i)
+    best = std::min(best, SegmentSegmentDistance(a, b, site[i], site[(i + 1) % site.size()]));
+  return best;
+}
+
+double SiteSiteDistance(const std::vector<Vec2>& s, const std::vector<Vec2>& t, Vec2* p, Vec2* q) {
+  if (s.size() > 2 && t.size() > 2) return ConvexConvexDistance(s, t, p, q);
+  const std::vector<Vec2>& seg = s.size() == 2 ? s : t;
+  const std::vector<Vec2>& other = s.size() == 2 ? t : s;
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 bp, bq;
+  if (other.size() > 2) {
+    for (const Vec2& e : seg)
+      if (PointInConvex(e, other)) { if (p) *p = e; if (q) *q = e; return 0.0; }
+  }
+  size_t n = other.size() == 2 ? 1 : other.size();
+  for (size_t i = 0; i < n; ++i) {
+    Vec2 x, y;
+    double d = SegmentSegmentDistance(seg[0], seg[1], other[i], other[(i + 1) % other.size()], &x, &y);
+    if (d < best) { best = d; bp = x; bq = y; }
+  }
+  // Report closest points in (s, t) order.
+  bool swapped = s.size() != 2;
+  if (p) *p = swapped ? bq : bp;
+  if (q) *q = swapped ? bp : bq;
+  return best;
+}
+
+struct ParityUnionFind {
+  std::vector<int> parent;
+  std::vector<int> parity;  // parity to parent
+  explicit ParityUnionFind(size_t n) : parent(n), parity(n, 0) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int x, int* par) {
+    int p = 0;
+    int r = x;
+    while (parent[r] != r) { p ^= parity[r]; r = parent[r]; }
+    // Path compression with parity.
+    int cur = x, cp = p;
+    while (parent[cur] != cur) {
+      int next = parent[cur];
+      int np = cp ^ parity[cur];
+      parent[cur] = r;
+      parity[cur] = cp;
+      cur = next;
+      cp = np;
+    }
+    *par = p;
+    return r;
+  }
+  // Returns true when the edge closes an odd cycle.
+  bool Unite(int a, int b, int edge_parity) {
+    int pa, pb;
+    int ra = Find(a, &pa), rb = Find(b, &pb);
+    if (ra == rb) return ((pa ^ pb ^ edge_parity) & 1) != 0;
+    parent[ra] = rb;
+    parity[ra] = pa ^ pb ^ edge_parity;
+    return false;
+  }
+};
+
+}  // namespace
+
+ClearanceSolver::ClearanceSolver(const Polygon& floor, std::vector<ClearanceObstacle> obstacles) : floor_(floor) {
+  for (auto& o : obstacles) {
+    if (o.polygon.size() < 3) continue;
+    Site s;
+    s.poly = Ccw(o.polygon);
+    s.rep = Vec2::Zero();
+    for (const auto& v : s.poly) s.rep += v;
+    s.rep /= double(s.poly.size());
+    s.id = o.id;
+    sites_.push_back(s);
+  }
+  for (size_t i = 0; i < floor_.size(); ++i) {
+    Site s;
+    s.poly = {floor_.EdgeStart(i), floor_.EdgeEnd(i)};
+    s.rep = 0.5 * (s.poly[0] + s.poly[1]);
+    s.id = -1;
+    sites_.push_back(s);
+  }
+  size_t n = sites_.size();
+  gaps_.assign(n, std::vector<Gap>(n));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      Gap g;
+      g.distance = SiteSiteDistance(sites_[i].poly, sites_[j].poly, &g.p, &g.q);
+      gaps_[i][j] = g;
+    }
+}
+
+double ClearanceSolver::SiteDistance(const Vec2& p, const Site& s) const {
+  if (s.poly.size() == 2) return PointSegmentDistance(p, s.poly[0], s.poly[1]);
+  return PointConvexDistance(p, s.poly);
+}
+
+double ClearanceSolver::Clearance(const Vec2& p, int* nearest) const {
+  if (!floor_.Contains(p)) {
+    if (nearest) *nearest = -1;
+    return 0.0;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < sites_.size(); ++i) {
+    double d = SiteDistance(p, sites_[i]);
+    if (d < best) {
+      best = d;
+      if (nearest) *nearest = sites_[i].id;
+    }
+  }
+  return best;
+}
+
+std::vector<Vec2> ClearanceSolver::FreeRepresentatives(const PathEnd& e, double r) const {
+  std::vector<Vec2> reps;
+  for (const auto& [a, b] : e.segments) {
+    Vec2 d = b - a;
+    if (d.norm() < 1e-9) {
+      if (Clearance(a) >= r) reps.push_back(a);
+      continue;
+    }
+    // Blocked parameter intervals: outside the floor, or within r of a site.
+    std::vector<std::pair<double, double>> blocked;
+    std::vector<double> cuts{0.0, 1.0};
+    for (size_t i = 0; i < floor_.size(); ++i) {
+      Vec2 c = floor_.EdgeStart(i), f = floor_.EdgeEnd(i);
+      double den = Cross(d, f - c);
+      if (std::fabs(den) < 1e-15) continue;
+      double t = Cross(c - a, f - c) / den, u = Cross(c - a, d) / den;
+      if (t > 0 && t < 1 && u >= 0 && u <= 1) cuts.push_back(t);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+      double m = 0.5 * (cuts[k] + cuts[k + 1]);
+      if (!floor_.Contains(a + m * d)) blocked.emplace_back(cuts[k], cuts[k + 1]);
+    }
+    for (const auto& s : sites_) {
+      // Distance to a convex site is convex along the segment.
+      auto f = [&](double t) { return SiteDistance(a + t * d, s); };
+      double lo = 0, hi = 1;
+      for (int it = 0; it < 50; ++it) {
+        double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        if (f(m1) < f(m2)) hi = m2; else lo = m1;
+      }
+      double tm = 0.5 * (lo + hi);
+      if (f(tm) >= r) continue;
+      double l0 = 0, l1 = tm;
+      if (f(0) < r) l1 = 0;
+      else for (int it = 0; it < 40; ++it) { double m = 0.5 * (l0 + l1); (f(m) < r ? l1 : l0) = m; }
+      double r0 = tm, r1 = 1;
+      if (f(1) < r) r0 = 1;
+      else for (int it = 0; it < 40; ++it) { double m = 0.5 * (r0 + r1); (f(m) < r ? r0 : r1) = m; }
+      blocked.emplace_back(l1, r0);
+    }
+    std::sort(blocked.begin(), blocked.end());
+    double cursor = 0;
+    auto emit = [&](double t0, double t1) {
+      if (t1 - t0 < 1e-9) return;
+      Vec2 p = a + 0.5 * (t0 + t1) * d;
+      if (Clearance(p) >= r - 1e-9) reps.push_back(p);
+    };
+    for (const auto& [t0, t1] : blocked) {
+      if (t0 > cursor) emit(cursor, t0);
+      cursor = std::max(cursor, t1);
+    }
+    if (cursor < 1) emit(cursor, 1);
+  }
+  return reps;
+}
+
+bool ClearanceSolver::Separated(const Vec2& s_in, const Vec2& t_in, double width, int* ci, int* cj) const {
+  // A fixed, irrational nudge keeps the crossing count away from degeneracies.
+  const Vec2 nudge(0.7548776662466927e-7, 0.5698402909980532e-7);
+  Vec2 s = s_in + nudge, t = t_in - nudge;
+  size_t n = sites_.size();
+  struct E { double g; int i, j; };
+  std::vector<E> edges;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (gaps_[i][j].distance < width - 1e-9) edges.push_back({gaps_[i][j].distance, int(i), int(j)});
+  std::sort(edges.begin(), edges.end(), [](const E& a, const E& b) { return a.g < b.g; });
+  ParityUnionFind uf(n);
+  for (const auto& e : edges) {
+    const Gap& g = gaps_[e.i][e.j];
+    const Vec2 poly[4] = {sites_[e.i].rep, g.p, g.q, sites_[e.j].rep};
+    int parity = 0;
+    for (int k = 0; k < 3; ++k)
+      if (ProperCross(s, t, poly[k], poly[k + 1])) parity ^= 1;
+    if (uf.Unite(e.i, e.j, parity)) {
+      if (ci) *ci = e.i;
+      if (cj) *cj = e.j;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ClearanceSolver::Connected(const PathEnd& s, const PathEnd& t, double width) const {
+  double r = 0.5 * width;
+  auto rs = FreeRepresentatives(s, r);
+  if (rs.empty()) return false;
+  auto rt = FreeRepresentatives(t, r);
+  if (rt.empty()) return false;
+  for (const auto& a : rs)
+    for (const auto& b : rt)
+      if ((a - b).norm() < 1e-12 || !Separated(a, b, width)) return true;
+  return false;
+}
+
+double ClearanceSolver::MaxWidth(const PathEnd& s, const PathEnd& t, double max_width, double tol) const {
+  if (Connected(s, t, max_width)) return max_width;
+  if (!Connected(s, t, tol)) return 0.0;
+  double lo = tol, hi = max_width;
+  while (hi - lo > tol) {
+    double m = 0.5 * (lo + hi);
+    (Connected(s, t, m) ? lo : hi) = m;
+  }
+  return lo;
+}
+
+ClearanceReport ClearanceSolver::Analyze(const PathEnd& s, const PathEnd& t, double width, bool want_path) const {
+  ClearanceReport rep;
+  rep.connected = Connected(s, t, width);
+  rep.max_width = MaxWidth(s, t);
+  // The bottleneck: the pair of sites whose gap closes the passage just above
+  // the largest width, or the end whose clearance runs out first.
+  double above = rep.max_width + 2e-3;
+  auto rs = FreeRepresentatives(s, 0.5 * rep.max_width), rt = FreeRepresentatives(t, 0.5 * rep.max_width);
+  bool found = false;
+  for (const auto& a : rs) {
+    for (const auto& b : rt) {
+      if (Separated(a, b, rep.max_width)) continue;
+      int i = -1, j = -1;
+      bool a_free = Clearance(a) >= 0.5 * above, b_free = Clearance(b) >= 0.5 * above;
+      if (a_free && b_free && Separated(a, b, above, &i, &j)) {
+        rep.bottleneck = 0.5 * (gaps_[i][j].p + gaps_[i][j].q);
+        rep.bottleneck_ids = {sites_[i].id, sites_[j].id};
+      } else {
+        const Vec2& end = a_free ? b : a;
+        int nearest = -1;
+        Clearance(end, &nearest);
+        rep.bottleneck = end;
+        rep.bottleneck_ids = {nearest};
+      }
+      found = true;
+      break;
+    }
+    if (found) break;
+  }
+  if (!found && !rs.empty()) rep.bottleneck = rs[0];
+  if (want_path && rep.connected) {
+    rep.path = ShortestPath(s, t, width);
+    rep.path_exact = !rep.path.empty();
+    for (size_t k = 1; k < rep.path.size(); ++k) rep.path_length += (rep.path[k] - rep.path[k - 1]).norm();
+  }
+  return rep;
+}
+
+bool ClearanceSolver::SegmentFree(const Vec2& a, const Vec2& b, double r) const {
+  for (const auto& s : sites_)
+    if (SegmentSiteDistance(a, b, s.poly) < r - 1e-7) return false;
+  return floor_.Contains(0.5 * (a + b));
+}
+
+std::vector<Vec2> ClearanceSolver::ShortestPath(const PathEnd& s, const PathEnd& t, double width) const {
+  const double r = 0.5 * width;
+  auto starts = FreeRepresentatives(s, r), goals = FreeRepresentatives(t, r);
+  if (starts.empty() || goals.empty()) return {};
+  for (double step_deg : {30.0, 10.0}) {
+    const double step = DegToRad(step_deg);
+    const double rr = r + 1e-5;
+    std::vector<Vec2> nodes;
+    auto arc = [&](const Vec2& v, double a0, double sweep) {
+      int m = std::max(1, int(std::ceil(sweep / step - 1e-9)));
+      double st = sweep / m;
+      nodes.push_back(v + rr * Vec2(std::cos(a0), std::sin(a0)));
+      for (int k = 0; k < m; ++k) {
+        double a = a0 + (k + 0.5) * st;
+        nodes.push_back(v + rr / std::cos(0.5 * st) * Vec2(std::cos(a), std::sin(a)));
+      }
+      nodes.push_back(v + rr * Vec2(std::cos(a0 + sweep), std::sin(a0 + sweep)));
+    };
+    for (const auto& site : sites_) {
+      if (site.poly.size() == 2) continue;
+      const auto& p = site.poly;  // CCW
+      for (size_t k = 0; k < p.size(); ++k) {
+        Vec2 e0 = p[k] - p[(k + p.size() - 1) % p.size()], e1 = p[(k + 1) % p.size()] - p[k];
+        Vec2 n0 = Vec2(e0.y(), -e0.x()).normalized(), n1 = Vec2(e1.y(), -e1.x()).normalized();
+        double a0 = std::atan2(n0.y(), n0.x());
+        double sweep = std::atan2(Cross(n0, n1), n0.dot(n1));
+        if (sweep < 0) sweep += 2 * kPi;
+        arc(p[k], a0, sweep);
+      }
+    }
+    const auto& fv = floor_.vertices();
+    for (size_t k = 0; k < fv.size(); ++k) {
+      Vec2 e0 = fv[k] - fv[(k + fv.size() - 1) % fv.size()], e1 = fv[(k + 1) % fv.size()] - fv[k];
+      Vec2 in0 = Vec2(-e0.y(), e0.x()).normalized(), in1 = Vec2(-e1.y(), e1.x()).normalized();
+      if (floor_.IsReflex(k)) {
+        double a0 = std::atan2(in0.y(), in0.x());
+        double sweep = std::atan2(Cross(in0, in1), in0.dot(in1));
+        if (sweep > 0) sweep -= 2 * kPi;  // reflex: turn clockwise
+        arc(fv[k], a0 + sweep, -sweep);
+      } else {
+        Vec2 bis = (in0 + in1).normalized();
+        double half = 0.5 * std::acos(std::clamp(-e0.normalized().dot(e1.normalized()), -1.0, 1.0));
+        nodes.push_back(fv[k] + rr / std::max(1e-6, std::sin(half)) * bis);
+      }
+    }
+    std::vector<Vec2> all;
+    std::vector<int> kind;  // 0 node, 1 start, 2 goal
+    for (const auto& p : starts) { all.push_back(p); kind.push_back(1); }
+    for (const auto& p : goals) { all.push_back(p); kind.push_back(2); }
+    for (const auto& p : nodes)
+      if (Clearance(p) >= r - 1e-9) { all.push_back(p); kind.push_back(0); }
+    size_t n = all.size();
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<int> prev(n, -1);
+    std::vector<bool> closed(n, false);
+    auto h = [&](size_t i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& g : goals) best = std::min(best, (all[i] - g).norm());
+      return best;
+    };
+    using QE = std::pair<double, size_t>;
+    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> open;
+    for (size_t i = 0; i < n; ++i)
+      if (kind[i] == 1) { dist[i] = 0; open.push({h(i), i}); }
+    int reached = -1;
+    while (!open.empty()) {
+      auto [f, u] = open.top();
+      open.pop();
+      if (closed[u]) continue;
+      closed[u] = true;
+      if (kind[u] == 2) { reached = int(u); break; }
+      for (size_t v = 0; v < n; ++v) {
+        if (closed[v] || kind[v] == 1) continue;
+        double nd = dist[u] + (all[u] - all[v]).norm();
+        if (nd >= dist[v]) continue;
+        if (!SegmentFree(all[u], all[v], r)) continue;
+        dist[v] = nd;
+        prev[v] = int(u);
+        open.push({nd + h(v), v});
+      }
+    }
+    if (reached >= 0) {
+      std::vector<Vec2> path;
+      for (int v = reached; v >= 0; v = prev[v]) path.push_back(all[v]);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+  }
+  return {};
+}
+
+}  // namespace f2s

@@ -1,0 +1,45 @@
+#pragma once
+// Exact free floor by polygon Booleans (CGAL, exact constructions): free
+// area in a region and where a free rectangle of a given size fits. CGAL
+// stays inside free_space.cc; this header speaks Eigen.
+#include <vector>
+
+#include "geometry/polygon.h"
+
+namespace f2s {
+
+using ConvexPolygon = std::vector<Vec2>;
+
+struct FreeRegion {
+  double area = 0;
+  Vec2 centroid = Vec2::Zero();
+};
+
+// (floor ∩ region) minus the union of obstacles. `region` may be empty for
+// the whole floor.
+FreeRegion FreeArea(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
+
+struct FreeRectangle {
+  bool found = false;
+  Vec2 center = Vec2::Zero();
+  double angle = 0;          // yaw of the rectangle's width axis (radians)
+  double feasible_area = 0;  // area of the set of feasible centres
+};
+
+// Is there a rectangle of half sizes (hw, hd), rotated by `angle`, inside
+// the floor, disjoint from every obstacle, with its centre in
+// `center_region` (convex)? Exact: the feasible centres are the floor minus
+// the Minkowski sums of the boundary edges and obstacles with the rectangle.
+FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
+                                double hw, double hd, const ConvexPolygon& center_region);
+
+// Convex hull (CCW) of a point set.
+ConvexPolygon ConvexHull(std::vector<Vec2> points);
+// Minkowski sum of two convex polygons.
+ConvexPolygon MinkowskiSum(const ConvexPolygon& a, const ConvexPolygon& b);
+// Area of the intersection of two convex polygons.
+double ConvexIntersectionArea(const ConvexPolygon& a, const ConvexPolygon& b);
+// A convex polygon approximating a disc from outside (circumscribed).
+ConvexPolygon DiscPolygon(const Vec2& c, double r, int sides = 32);
+
+}  // namespace f2s
