@@ -1,1 +1,3 @@
-# solver: see later issues
+f2s_library(solver
+  SOURCES pose_table.cc term_builder.cc layout_solver.cc
+  DEPS f2s_checks f2s_costs Ceres::ceres)

@@ -1,0 +1,93 @@
+// f2s solve SCENE CONSTRAINTS -o solved.json [--report r.json] [--seed N]
+//   [--threads N] [--time-limit S] [--trace trace.csv]
+#include <iostream>
+#include <sstream>
+
+#include "checks/check_util.h"
+#include "cli/commands.h"
+#include "cli/report_table.h"
+#include "cli/scene_inputs.h"
+#include "dsl/scene_io.h"
+#include "solver/layout_solver.h"
+
+namespace f2s::cli {
+
+namespace {
+
+std::string Description(const Evaluation& e, const ConstraintSet& set) {
+  // The paper's `description`: the constraints the scene satisfies, as text.
+  std::ostringstream s;
+  s << "Solved by f2s: " << e.numeric_passed() << "/" << e.numeric_total() << " numeric checks pass";
+  s << (e.t1_all_pass() ? "; every T1 constraint holds in every mode." : "; some T1 constraint still fails.");
+  for (const auto& c : set.constraints) {
+    bool all = true, any = false;
+    for (const auto& r : e.results)
+      if (r.id == c.id && r.status != CheckStatus::kSkipped) { any = true; all = all && r.pass(); }
+    if (any && all && !c.rule.empty()) s << " " << c.criterion << " RULE: " << c.rule << ".";
+  }
+  return s.str();
+}
+
+std::string TraceCsv(const SolveResult& r) {
+  std::ostringstream s;
+  s << "tier,outer,iteration,cost,time_s\n";
+  for (const auto& t : r.trace) s << t.tier << "," << t.outer << "," << t.iteration << "," << t.cost << "," << t.time_s << "\n";
+  return s.str();
+}
+
+}  // namespace
+
+Json SolveReport(const SolveResult& r, const std::string& scene, const std::string& constraints) {
+  Json tiers = Json::array();
+  for (const auto& t : r.tiers)
+    tiers.push_back({{"tier", t.tier}, {"terms", t.terms}, {"iterations", t.iterations},
+                     {"residual_evaluations", t.residual_evaluations}, {"cost_before", t.cost_before},
+                     {"cost_after", t.cost_after}, {"time_s", t.time_s}, {"accepted", t.accepted}});
+  return {{"format", "function2scene/report@1"}, {"scene", scene}, {"constraints", constraints},
+          {"method", "solver"}, {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers},
+          {"time_s", r.time_s}, {"restarts", r.restarts_used}, {"timed_out", r.timed_out}};
+}
+
+void RegisterSolve(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand("solve", "Optimize a layout tier by tier (Ceres) and verify it with exact checks");
+  struct Opts {
+    std::string scene, constraints, out, report, trace;
+    unsigned seed = 1;
+    int threads = 1;
+    double time_limit = 30;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("scene", o->scene, "scene file")->required();
+  cmd->add_option("constraints", o->constraints, "constraint file")->required();
+  cmd->add_option("-o,--output", o->out, "solved scene file")->required();
+  cmd->add_option("--report", o->report, "before/after report (JSON)");
+  cmd->add_option("--seed", o->seed, "random seed for restarts (same seed, same output)");
+  cmd->add_option("--threads", o->threads, "worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
+  cmd->add_option("--time-limit", o->time_limit, "seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--trace", o->trace, "per-iteration convergence trace (CSV)");
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
+  cmd->callback([=]() {
+    Inputs in = LoadInputs(o->scene, o->constraints);
+    SolveOptions so;
+    so.seed = o->seed;
+    so.time_limit_s = o->time_limit;
+    so.verbose = !o->quiet;
+    SolveResult r = SolveLayout(in.scene, in.room, *in.constraints, so);
+    r.scene.description = Description(r.after, *in.constraints);
+    WriteScene(r.scene, o->out);
+    if (!o->report.empty()) WriteFileAtomically(o->report, SolveReport(r, o->scene, o->constraints).dump(1) + "\n");
+    if (!o->trace.empty()) WriteFileAtomically(o->trace, TraceCsv(r));
+    if (!o->quiet) {
+      PrintEvaluation(r.after, std::cerr, true);
+      std::cerr << "before ";
+      PrintTierSummary(r.before, std::cerr);
+      std::cerr << "after  ";
+      PrintTierSummary(r.after, std::cerr);
+      std::cerr << "solved in " << Fmt(r.time_s, 3) << " s (" << r.restarts_used << " restarts)" << (r.timed_out ? ", time limit reached" : "") << "\n";
+    }
+    *exit_code = r.after.t1_all_pass() ? kExitOk : kExitUnmet;
+  });
+}
+
+}  // namespace f2s::cli

@@ -1,0 +1,278 @@
+#include "solver/layout_solver.h"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+
+#include "checks/layout.h"
+#include "costs/relation_costs.h"
+#include "solver/lexicographic.h"
+#include "solver/pose_table.h"
+#include "solver/term_builder.h"
+
+namespace f2s {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+class TraceCallback : public ceres::IterationCallback {
+ public:
+  TraceCallback(std::vector<IterationRecord>* out, int tier, int outer) : out_(out), tier_(tier), outer_(outer) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    out_->push_back({tier_, outer_, s.iteration, s.cost, s.cumulative_time_in_seconds});
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  std::vector<IterationRecord>* out_;
+  int tier_, outer_;
+};
+
+struct Solver {
+  const RoomModel& room;
+  const ConstraintSet& set;
+  const SolveOptions& opt;
+  Clock::time_point start = Clock::now();
+  SolveResult* result;
+  // Penalty multiplier per (constraint, mode) of earlier tiers.
+  std::map<std::pair<std::string, std::string>, double> rho;
+
+  bool OutOfTime() const { return Seconds(start) > opt.time_limit_s; }
+
+  // One Ceres solve of the terms of tiers 1..tier on `scene`, in place.
+  TierRecord SolveOnce(Scene* scene, int tier, int outer, int max_iterations) {
+    PoseTable poses(*scene, set);
+    TermOptions to;
+    to.max_tier = tier;
+    std::vector<Term> terms = BuildTerms(*scene, room, set, &poses, to);
+    ceres::Problem::Options po;
+    ceres::Problem problem(po);
+    auto& slots = poses.slots();
+    for (auto& s : slots) problem.AddParameterBlock(s.p.data(), 3);
+    for (const auto& t : terms) {
+      double w = t.weight;
+      if (t.tier == 1) w *= 100.0;  // hard terms above soft ones
+      else if (t.tier < tier) w *= 10.0 * rho.emplace(std::make_pair(t.constraint, t.mode), 1.0).first->second;
+      std::vector<double*> blocks;
+      for (int s : t.slots) blocks.push_back(slots[s].p.data());
+      problem.AddResidualBlock(t.cost, new ceres::ScaledLoss(nullptr, w, ceres::TAKE_OWNERSHIP), blocks);
+    }
+    // Keep unconstrained items where they are and facings near the room's axes.
+    double ref = room.walls.empty() ? 0.0 : FacingToYaw(room.walls[0].facing);
+    for (auto& s : slots) {
+      if (s.item >= 0) {
+        problem.AddResidualBlock(StayCost::Create(s.p.data(), 0.02, 0.02), nullptr, s.p.data());
+        problem.AddResidualBlock(SnapYawCost::Create(ref, 0.05), nullptr, s.p.data());
+      }
+      bool fixed = s.fixed;
+      if (fixed) problem.SetParameterBlockConstant(s.p.data());
+      else if (s.item < 0) problem.SetManifold(s.p.data(), new ceres::SubsetManifold(3, {2}));  // zone yaw held
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    so.max_num_iterations = max_iterations;
+    so.function_tolerance = 1e-5;
+    so.use_nonmonotonic_steps = tier == 1;
+    so.num_threads = 1;
+    so.logging_type = ceres::SILENT;
+    TraceCallback cb(&result->trace, tier, outer);
+    so.callbacks.push_back(&cb);
+    so.update_state_every_iteration = false;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    poses.WriteBack(scene);
+    // Zone rectangles found by the solver are recorded in the scene.
+    Json zones = Json::array();
+    for (const auto& s : slots)
+      if (s.item < 0)
+        zones.push_back({{"id", s.zone.substr(0, s.zone.find('#'))}, {"mode", s.mode},
+                         {"center", {s.p[0], s.p[1]}}, {"size_m", {2 * s.zone_shape.hw, 2 * s.zone_shape.hd}},
+                         {"facing", YawToFacing(s.p[2])}});
+    if (!zones.empty()) scene->zones = zones;
+    TierRecord rec;
+    rec.tier = tier;
+    rec.iterations = int(summary.iterations.size());
+    rec.residual_evaluations = summary.num_residual_evaluations;
+    rec.terms = int(terms.size());
+    rec.cost_before = summary.initial_cost;
+    rec.cost_after = summary.final_cost;
+    rec.time_s = summary.total_time_in_seconds;
+    return rec;
+  }
+
+  Evaluation Eval(const Scene& s) const { return Evaluate(s, room, set); }
+
+  // Raise the multiplier of every earlier-tier term that the exact checks fail.
+  void UpdateMultipliers(const Evaluation& e, int tier) {
+    for (const auto& r : e.results)
+      if (r.tier < tier && r.fail()) rho[{r.id, r.mode}] = std::min(1e4, rho[{r.id, r.mode}] * 10.0 + 1.0);
+  }
+
+  bool HasNumericTier(int tier) const {
+    for (const auto& c : set.constraints)
+      if (c.tier == tier && c.kind != "llm_check" && c.kind != "vlm_check") return true;
+    return false;
+  }
+
+  // Teleports the items that break T1 to random free-ish spots and re-solves.
+  bool JitterRestart(Scene* scene, const Evaluation& e, std::mt19937* rng) {
+    std::set<std::string> offenders;
+    for (const auto& r : e.results)
+      if (r.tier == 1 && r.fail())
+        for (const auto& o : r.offenders) offenders.insert(o);
+    if (offenders.empty()) return false;
+    Vec2 lo, hi;
+    room.floor.BoundingBox(&lo, &hi);
+    std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uz(lo.y(), hi.y());
+    std::uniform_int_distribution<int> turn(0, 3);
+    std::bernoulli_distribution coin(0.5);
+    for (auto& it : scene->furniture) {
+      if (!offenders.count(it.name) || it.fixed || it.placement.kind == PlacementKind::kOn) continue;
+      if (coin(*rng)) {
+        Vec2 p;
+        for (int tries = 0; tries < 50; ++tries) {
+          p = Vec2(ux(*rng), uz(*rng));
+          if (room.floor.Contains(p) && room.floor.BoundaryDistance(p) > 0.3) break;
+        }
+        it.location.x() = p.x();
+        it.location.z() = p.y();
+      } else {
+        it.location.x() += std::normal_distribution<double>(0, 0.4)(*rng);
+        it.location.z() += std::normal_distribution<double>(0, 0.4)(*rng);
+      }
+      if (it.placement.kind == PlacementKind::kFloor) it.facing = NormalizeBearing(it.facing + 90.0 * turn(*rng));
+      for (auto& [mode, pose] : it.poses) {
+        pose.location.x() = it.location.x() + std::normal_distribution<double>(0, 0.3)(*rng);
+        pose.location.z() = it.location.z() + std::normal_distribution<double>(0, 0.3)(*rng);
+      }
+    }
+    return true;
+  }
+
+  // Round facings to whole degrees (the file format's integers) and re-polish T1.
+  void Finalize(Scene* scene) {
+    for (auto& it : scene->furniture) {
+      it.facing = NormalizeBearing(std::round(it.facing));
+      for (auto& [m, p] : it.poses) p.facing = NormalizeBearing(std::round(p.facing));
+    }
+  }
+};
+
+}  // namespace
+
+SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
+  SolveResult result;
+  Solver s{room, set, opt, Clock::now(), &result, {}};
+  std::mt19937 rng(opt.seed);
+  result.before = s.Eval(input);
+  Scene best = input;
+  Evaluation best_eval = result.before;
+  TierScore best_score = TierScore::Of(best_eval);
+  auto log = [&](const std::string& msg) {
+    if (opt.verbose) std::cerr << "f2s solve: " << msg << "\n";
+  };
+  // Every floor item rests on the floor, every on: item on its parent: heights are set, not solved.
+  for (auto& it : best.furniture) {
+    if (it.placement.kind == PlacementKind::kFloor) it.location.y() = 0.5 * it.dimensions.y();
+  }
+  for (auto& it : best.furniture) {
+    if (it.placement.kind != PlacementKind::kOn) continue;
+    const Item* p = best.FindItem(it.placement.parent);
+    if (p && p->placement.kind != PlacementKind::kOn) it.location.y() = p->top() + 0.5 * it.dimensions.y();
+  }
+  for (auto& it : best.furniture)
+    if (it.placement.kind == PlacementKind::kOn)
+      if (const Item* p = best.FindItem(it.placement.parent)) it.location.y() = p->top() + 0.5 * it.dimensions.y();
+  {
+    Evaluation e = s.Eval(best);
+    if (TierScore::Of(e).BetterThan(best_score) || !best_score.BetterThan(TierScore::Of(e))) {
+      best_eval = e;
+      best_score = TierScore::Of(e);
+    }
+  }
+
+  for (int tier = 1; tier <= 6 && !s.OutOfTime(); ++tier) {
+    if (!s.HasNumericTier(tier) && tier != 1) continue;
+    Scene cur = best;
+    Evaluation cur_eval = best_eval;
+    TierRecord total;
+    total.tier = tier;
+    for (int outer = 0; outer < opt.outer_iterations && !s.OutOfTime(); ++outer) {
+      TierRecord rec = s.SolveOnce(&cur, tier, outer, tier == 1 ? 200 : 100);
+      if (outer == 0) total.cost_before = rec.cost_before;
+      total.cost_after = rec.cost_after;
+      total.iterations += rec.iterations;
+      total.residual_evaluations += rec.residual_evaluations;
+      total.time_s += rec.time_s;
+      total.terms = rec.terms;
+      cur_eval = s.Eval(cur);
+      bool done = true;
+      for (int t = 1; t <= tier; ++t) done = done && cur_eval.tiers[t].failed == 0;
+      if (done) break;
+      s.UpdateMultipliers(cur_eval, tier + 1);
+    }
+    // T1 that is still broken: jittered restarts of its offenders.
+    if (tier == 1) {
+      for (int k = 0; k < opt.restarts && cur_eval.tiers[1].failed > 0 && !s.OutOfTime(); ++k) {
+        Scene trial = TierScore::Of(cur_eval).BetterThan(best_score, 1) ? cur : best;
+        Evaluation base = s.Eval(trial);
+        if (!s.JitterRestart(&trial, base, &rng)) break;
+        for (int outer = 0; outer < 2; ++outer) s.SolveOnce(&trial, 1, outer, 200);
+        Evaluation te = s.Eval(trial);
+        result.restarts_used++;
+        if (TierScore::Of(te).BetterThan(TierScore::Of(cur_eval), 1)) {
+          cur = trial;
+          cur_eval = te;
+        }
+      }
+    }
+    TierScore cs = TierScore::Of(cur_eval);
+    // Accept when tiers 1..tier are lexicographically no worse than before.
+    total.accepted = !best_score.BetterThan(cs, tier);
+    if (total.accepted) {
+      best = cur;
+      best_eval = cur_eval;
+      best_score = cs;
+    }
+    total.failures_after = best_eval.failures_by_tier();
+    result.tiers.push_back(total);
+    log("tier " + std::to_string(tier) + ": " + std::to_string(total.terms) + " terms, " +
+        std::to_string(total.iterations) + " iterations, T" + std::to_string(tier) + " passes " +
+        std::to_string(best_eval.tiers[tier].passed) + "/" +
+        std::to_string(best_eval.tiers[tier].passed + best_eval.tiers[tier].failed) +
+        (total.accepted ? "" : " (rolled back: an earlier tier got worse)"));
+  }
+  // Whole-degree facings, then a final T1 polish if rounding broke anything.
+  Scene rounded = best;
+  s.Finalize(&rounded);
+  Evaluation re = s.Eval(rounded);
+  if (TierScore::Of(re).BetterThan(best_score) || !best_score.BetterThan(TierScore::Of(re))) {
+    best = rounded;
+    best_eval = re;
+  } else {
+    Scene polished = rounded;
+    s.SolveOnce(&polished, 1, 0, 50);
+    s.Finalize(&polished);
+    Evaluation pe = s.Eval(polished);
+    if (!best_score.BetterThan(TierScore::Of(pe))) {
+      best = polished;
+      best_eval = pe;
+    }
+  }
+  result.timed_out = s.OutOfTime();
+  result.scene = best;
+  result.after = best_eval;
+  result.time_s = Seconds(s.start);
+  return result;
+}
+
+}  // namespace f2s

@@ -1,0 +1,52 @@
+#pragma once
+// solver/tiers + solver/search: the lexicographic driver. Tier k is solved
+// with tiers 1..k-1 held by growing penalty multipliers (an augmented-
+// Lagrangian-style outer loop that only raises the weight of an earlier term
+// that is violated), re-planning the path surrogates between solves; after
+// each tier the exact checks decide, and a tier that makes any earlier tier
+// worse is rolled back. Jittered restarts of the items that still break T1
+// unjam clusters. The result is never lexicographically worse than the input.
+#include <string>
+#include <vector>
+
+#include "checks/evaluate.h"
+#include "dsl/constraints.h"
+#include "dsl/room.h"
+#include "dsl/scene.h"
+
+namespace f2s {
+
+struct SolveOptions {
+  unsigned seed = 1;
+  double time_limit_s = 30;
+  int restarts = 12;         // jittered restarts for T1
+  int outer_iterations = 4;  // re-plans per tier
+  bool verbose = false;      // progress on stderr
+};
+
+struct IterationRecord {
+  int tier = 0, outer = 0, iteration = 0;
+  double cost = 0, time_s = 0;
+};
+
+struct TierRecord {
+  int tier = 0;
+  int iterations = 0, residual_evaluations = 0, terms = 0;
+  double cost_before = 0, cost_after = 0, time_s = 0;
+  bool accepted = true;
+  std::array<int, 7> failures_after{};
+};
+
+struct SolveResult {
+  Scene scene;
+  Evaluation before, after;
+  std::vector<TierRecord> tiers;
+  std::vector<IterationRecord> trace;
+  double time_s = 0;
+  int restarts_used = 0;
+  bool timed_out = false;
+};
+
+SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& options);
+
+}  // namespace f2s

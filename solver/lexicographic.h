@@ -1,0 +1,25 @@
+#pragma once
+// The tier-violation vector and its lexicographic order: fewer failures in
+// tier 1 beats anything in later tiers, then less total violation, then tier 2...
+#include <array>
+
+#include "checks/evaluate.h"
+
+namespace f2s {
+
+struct TierScore {
+  std::array<int, 7> failures{};
+  std::array<double, 7> violation{};
+  static TierScore Of(const Evaluation& e) { return {e.failures_by_tier(), e.violation_by_tier()}; }
+  // Strictly better on tiers 1..max_tier.
+  bool BetterThan(const TierScore& o, int max_tier = 6) const {
+    for (int t = 1; t <= max_tier; ++t) {
+      if (failures[t] != o.failures[t]) return failures[t] < o.failures[t];
+      if (violation[t] < o.violation[t] - 1e-6) return true;
+      if (violation[t] > o.violation[t] + 1e-6) return false;
+    }
+    return false;
+  }
+};
+
+}  // namespace f2s

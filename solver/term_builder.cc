@@ -1,0 +1,501 @@
+#include "solver/term_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "checks/check_util.h"
+#include "checks/checks.h"
+#include "checks/layout.h"
+#include "costs/containment_cost.h"
+#include "costs/overlap_costs.h"
+#include "costs/relation_costs.h"
+#include "dsl/resolve.h"
+
+namespace f2s {
+
+namespace {
+
+// Glare surrogate: the viewer's front must not point at a window (or, with a
+// screen, away from it):  r = max(0, s * front . unit(w - c) - cos(cone)).
+class GlareCost {
+ public:
+  GlareCost(BoxShape a, Vec2 w, double cone_deg, double sign) : a_(a), w_(w), cos_(std::cos(DegToRad(cone_deg))), s_(sign) {}
+  template <typename T>
+  bool operator()(const T* pa, T* r) const {
+    Box2<T> b = MakeBox(pa, a_);
+    Vec2T<T> d(T(w_.x()) - b.pose.x, T(w_.y()) - b.pose.z);
+    T len = SafeNorm(d.x(), d.y());
+    Vec2T<T> f = b.pose.front();
+    r[0] = Hinge(T(s_) * (f.x() * d.x() + f.y() * d.y()) / len - T(cos_));
+    return true;
+  }
+  static ceres::CostFunction* Create(BoxShape a, Vec2 w, double cone, double sign) {
+    return new ceres::AutoDiffCostFunction<GlareCost, 1, 3>(new GlareCost(a, w, cone, sign));
+  }
+
+ private:
+  const BoxShape a_;
+  const Vec2 w_;
+  const double cos_, s_;
+};
+
+BoxShape SideShape(const BoxShape& s, Side side, double depth, double width) {
+  BoxShape z = s;
+  double c = std::cos(s.dyaw), sn = std::sin(s.dyaw);
+  double lu = 0, lv = 0;  // offset in the item's own frame
+  switch (side) {
+    case Side::kFront: lv = s.hd + 0.5 * depth; z.hw = width > 0 ? 0.5 * width : s.hw; z.hd = 0.5 * depth; break;
+    case Side::kBack: lv = -(s.hd + 0.5 * depth); z.hw = width > 0 ? 0.5 * width : s.hw; z.hd = 0.5 * depth; break;
+    case Side::kRight: lu = s.hw + 0.5 * depth; z.hw = 0.5 * depth; z.hd = width > 0 ? 0.5 * width : s.hd; break;
+    case Side::kLeft: lu = -(s.hw + 0.5 * depth); z.hw = 0.5 * depth; z.hd = width > 0 ? 0.5 * width : s.hd; break;
+  }
+  z.ox = s.ox + lu * c + lv * sn;
+  z.oz = s.oz - lu * sn + lv * c;
+  return z;
+}
+
+double Radius(const BoxShape& s) { return std::hypot(s.hw, s.hd) + std::hypot(s.ox, s.oz); }
+
+struct Builder {
+  const Scene& scene;
+  const RoomModel& room;
+  const ConstraintSet& set;
+  PoseTable* poses;
+  const TermOptions& opt;
+  std::vector<Term> terms;
+
+  const Mode* mode = nullptr;
+  const Constraint* con = nullptr;
+  const ModeLayout* layout = nullptr;
+  const CheckContext* ctx = nullptr;
+
+  bool Movable(int slot) const { return !poses->slots()[slot].fixed; }
+  void Add(ceres::CostFunction* f, std::vector<int> slots, double weight = 1.0) {
+    bool any = false;
+    for (int s : slots) any = any || Movable(s);
+    if (!any) { delete f; return; }
+    if (slots.size() == 2 && slots[0] == slots[1]) { delete f; return; }
+    Term t;
+    t.constraint = con->id;
+    t.mode = mode->id;
+    t.tier = con->tier;
+    t.weight = weight * con->weight;
+    t.cost = f;
+    t.slots = std::move(slots);
+    terms.push_back(t);
+  }
+  int Slot(int i) const { return poses->SlotOf(i, *mode); }
+  BoxShape Shape(int i) const { return poses->ShapeOf(i, *mode); }
+  Vec2 Center(int i) const { return layout->items[i].box.pose.center(); }
+  std::vector<int> Obstacles() const {
+    std::vector<int> out;
+    for (const auto& g : layout->items)
+      if (g.obstacle) out.push_back(g.index);
+    return out;
+  }
+  bool Near(const Vec2& p, double reach, int i) const { return (Center(i) - p).norm() < reach + Radius(Shape(i)) + 0.5; }
+
+  void AvoidPolygon(const std::vector<Vec2>& poly, double margin, double min_top = -1e9, const std::set<int>& skip = {}) {
+    Vec2 c = Vec2::Zero();
+    double reach = 0;
+    for (const auto& p : poly) c += p;
+    c /= double(poly.size());
+    for (const auto& p : poly) reach = std::max(reach, (p - c).norm());
+    for (int i : Obstacles()) {
+      if (skip.count(i) || layout->items[i].top <= min_top || !Near(c, reach, i)) continue;
+      Add(BoxPolygonOverlapCost::Create(Shape(i), poly, margin), {Slot(i)});
+    }
+  }
+
+  void InsideRoom() {
+    for (int i : TargetItems(*con, "targets", *ctx)) {
+      if (scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
+      if (poses->RootOf(i) != i) continue;
+      Add(BoxInFloorCost::Create(Shape(i), room.floor, opt.hard_margin + con->Num("margin_m")), {Slot(i)});
+    }
+  }
+
+  void NoOverlap() {
+    auto items = TargetItems(*con, "targets", *ctx);
+    for (size_t x = 0; x < items.size(); ++x)
+      for (size_t y = x + 1; y < items.size(); ++y) {
+        int i = items[x], j = items[y];
+        const ItemGeom &a = layout->items[i], &b = layout->items[j];
+        if (a.overlap_exempt || b.overlap_exempt) continue;
+        const Item &ia = scene.furniture[i], &ib = scene.furniture[j];
+        if (ia.placement.kind == PlacementKind::kCeiling || ib.placement.kind == PlacementKind::kCeiling) continue;
+        if (std::min(a.top, b.top) - std::max(a.bottom, b.bottom) <= 1e-4) continue;
+        bool allowed = false;
+        for (const auto& [p, q] : con->allow_pairs)
+          allowed = allowed || (p == ia.name && q == ib.name) || (p == ib.name && q == ia.name);
+        if (allowed) continue;
+        if ((Center(i) - Center(j)).norm() > Radius(Shape(i)) + Radius(Shape(j)) + 0.4) continue;  // broad phase
+        Add(BoxPairOverlapCost::Create(Shape(i), Shape(j), opt.hard_margin + con->Num("margin_m")), {Slot(i), Slot(j)});
+      }
+  }
+
+  // The wall item i stands against: the one nearest its back (or either end).
+  void AttachToWall(int i, double gap, double angle_weight, const std::string& wall_name) {
+    if (poses->RootOf(i) != i) return;
+    const ItemGeom& g = layout->items[i];
+    const Item& it = scene.furniture[i];
+    double best = 1e9, best_sign = -1;
+    const WallInfo* bw = nullptr;
+    for (double sign : {-1.0, 1.0}) {
+      if (sign > 0 && it.orientation == Orientation::kDirectional) continue;
+      Vec2 back = g.box.pose.ToWorld(0.0, sign * g.box.half_d);
+      for (const auto& w : room.walls) {
+        if (!wall_name.empty() && w.name != wall_name) continue;
+        double d = PointSegmentDistance(back, w.start, w.end);
+        double f = sign < 0 ? g.facing : g.facing + 180.0;
+        d += 0.3 * AngleDiffDeg(f, w.facing) / 90.0;  // prefer walls it already faces away from
+        if (d < best) { best = d; bw = &w; best_sign = sign; }
+      }
+    }
+    if (!bw) return;
+    Add(WallAttachCost::Create(Shape(i), bw->start, bw->normal, FacingToYaw(bw->facing), gap, best_sign, angle_weight),
+        {Slot(i)});
+  }
+
+  void Supported() {
+    for (int i : TargetItems(*con, "targets", *ctx))
+      if (scene.furniture[i].placement.kind == PlacementKind::kWall) AttachToWall(i, 0.005, 1.0, "");
+  }
+  void AgainstWall() {
+    for (int i : TargetItems(*con, "targets", *ctx, "")) AttachToWall(i, 0.5 * con->Num("gap_m"), 1.0, con->Str("wall"));
+  }
+
+  void WallMountSolid() {
+    for (int i : TargetItems(*con, "targets", *ctx, "wall")) {
+      const Item& it = scene.furniture[i];
+      if (it.placement.kind != PlacementKind::kWall || it.category == "curtain" || poses->RootOf(i) != i) continue;
+      const ItemGeom& g = layout->items[i];
+      for (const auto& o : room.openings) {
+        if (std::min(g.top, o.top) - std::max(g.bottom, o.bottom) <= 0) continue;
+        const WallInfo& w = room.walls[o.wall];
+        Vec2 c = room.OpeningCenter(o) + 0.25 * w.normal;
+        Box b{PoseFromFacing(c.x(), c.y(), w.facing), 0.5 * o.width, 0.25};
+        Add(BoxPolygonOverlapCost::Create(Shape(i), BoxPolygon(b), opt.hard_margin), {Slot(i)});
+      }
+    }
+  }
+
+  Box OpeningBox(const Opening& o, double depth, double width) const {
+    const WallInfo& w = room.walls[o.wall];
+    Vec2 c = room.OpeningCenter(o) + 0.5 * depth * w.normal;
+    return Box{PoseFromFacing(c.x(), c.y(), w.facing), 0.5 * width, 0.5 * depth};
+  }
+  std::vector<const Opening*> Openings(const std::string& key, OpeningKind kind) const {
+    std::vector<const Opening*> out;
+    if (con->HasSel(key)) {
+      for (const auto& s : con->Sel(key))
+        if (const Opening* o = room.FindOpening(s.name)) out.push_back(o);
+    } else {
+      for (const auto& o : room.openings)
+        if (o.kind == kind) out.push_back(&o);
+    }
+    return out;
+  }
+
+  void DoorSwing() {
+    for (const Opening* o : Openings("doors", OpeningKind::kDoor)) {
+      auto sector = room.SwingSector(*o, 8);
+      if (!sector.empty()) AvoidPolygon(sector, opt.hard_margin + con->Num("margin_m"));
+    }
+  }
+  void DoorApproach() {
+    for (const Opening* o : Openings("doors", OpeningKind::kDoor)) {
+      double width = con->HasNum("width_m") ? con->Num("width_m") : o->width;
+      AvoidPolygon(BoxPolygon(OpeningBox(*o, con->Num("depth_m"), width)), opt.hard_margin);
+    }
+  }
+  void Threshold() {
+    for (const Opening* o : Openings("openings", OpeningKind::kOpening))
+      AvoidPolygon(BoxPolygon(OpeningBox(*o, con->Num("depth_m"), std::min(o->width, con->Num("min_width_m") + 0.05))),
+                   opt.hard_margin);
+  }
+  void WindowClear() {
+    for (const Opening* o : Openings("windows", OpeningKind::kWindow)) {
+      auto poly = BoxPolygon(OpeningBox(*o, con->Num("depth_m"), o->width));
+      for (const auto& g : layout->items) {
+        const Item& it = scene.furniture[g.index];
+        if (it.category == "curtain" || it.category == "rug" || g.top <= o->sill() + 1e-6 || g.bottom >= o->top) continue;
+        Add(BoxPolygonOverlapCost::Create(Shape(g.index), poly, opt.hard_margin), {Slot(g.index)});
+      }
+    }
+  }
+
+  void UseFace() {
+    CheckResult r = CheckUseFaceOpen(*con, *ctx);
+    if (!r.data.contains("items")) return;
+    for (const auto& part : r.data["items"]) {
+      int i = scene.ItemIndex(part["item"].get<std::string>());
+      if (i < 0 || poses->RootOf(i) != i) continue;
+      Vec2 q(part["open_centroid"][0].get<double>(), part["open_centroid"][1].get<double>());
+      bool axial = scene.furniture[i].orientation == Orientation::kAxial;
+      Add(FacingPointCost::Create(Shape(i), q, 0.7 * con->Num("angle_deg"), axial), {Slot(i)});
+    }
+  }
+
+  void Path() {
+    double w = con->Num("min_width_m");
+    CheckResult r = CheckPathClearance(*con, *ctx);
+    std::vector<Vec2> path;
+    if (r.data.contains("path"))
+      for (const auto& p : r.data["path"]) path.emplace_back(p[0].get<double>(), p[1].get<double>());
+    if (path.empty()) {
+      // No passage at this width yet: follow the widest passage there is,
+      // or the straight line between the ends, and push items off it.
+      PathEnd s, t;
+      for (const auto& sel : con->Sel("from")) { auto e = SelectorPathEnd(sel, *ctx, w); s.segments.insert(s.segments.end(), e.segments.begin(), e.segments.end()); }
+      for (const auto& sel : con->Sel("to")) { auto e = SelectorPathEnd(sel, *ctx, w); t.segments.insert(t.segments.end(), e.segments.begin(), e.segments.end()); }
+      if (s.segments.empty() || t.segments.empty()) return;
+      double mw = r.data.value("max_width_m", 0.0);
+      if (mw > 0.05) path = ctx->Clearance().ShortestPath(s, t, 0.9 * mw);
+      if (path.empty()) {
+        Vec2 a = 0.5 * (s.segments[0].first + s.segments[0].second);
+        Vec2 b = 0.5 * (t.segments[0].first + t.segments[0].second);
+        double best = 1e18;
+        for (const auto& sa : s.segments)
+          for (const auto& tb : t.segments) {
+            Vec2 pa = 0.5 * (sa.first + sa.second), pb = 0.5 * (tb.first + tb.second);
+            if ((pa - pb).norm() < best) { best = (pa - pb).norm(); a = pa; b = pb; }
+          }
+        path = {a, b};
+      }
+    }
+    // Waypoints every 0.2 m, each kept w/2 (+5 mm) clear of every obstacle.
+    std::vector<Vec2> pts;
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      int n = std::max(1, int(std::ceil((path[k + 1] - path[k]).norm() / 0.2)));
+      for (int m = 0; m < n; ++m) pts.push_back(path[k] + (path[k + 1] - path[k]) * (double(m) / n));
+    }
+    if (!path.empty()) pts.push_back(path.back());
+    for (const auto& q : pts)
+      for (int i : Obstacles())
+        if (Near(q, 0.5 * w, i)) Add(PointClearanceCost::Create(Shape(i), q, 0.5 * w + 0.005), {Slot(i)});
+  }
+
+  void ClearanceZone() {
+    std::string sn = con->Str("side", "front");
+    Side side = sn == "front" ? Side::kFront : sn == "back" ? Side::kBack : sn == "right" ? Side::kRight : Side::kLeft;
+    std::vector<int> allowed = con->HasSel("allow") ? ResolveItems(con->Sel("allow"), scene, set) : std::vector<int>{};
+    double width = con->HasNum("width_m") ? con->Num("width_m") : 0.0;
+    for (int t : TargetItems(*con, "targets", *ctx, "")) {
+      int root = poses->RootOf(t);
+      BoxShape zone = SideShape(Shape(root), side, con->Num("depth_m"), width);
+      Add(BoxInFloorCost::Create(zone, room.floor, 0.005), {Slot(root)});
+      Vec2 zc = Center(root);
+      for (int i : Obstacles()) {
+        if (i == root || poses->RootOf(i) == root) continue;
+        if (std::find(allowed.begin(), allowed.end(), i) != allowed.end()) continue;
+        if (!Near(zc, Radius(zone), i)) continue;
+        Add(BoxPairOverlapCost::Create(zone, Shape(i), 0.005), {Slot(root), Slot(i)});
+      }
+    }
+  }
+
+  void NearTerm() {
+    auto as = TargetItems(*con, "a", *ctx, ""), bs = TargetItems(*con, "b", *ctx, "");
+    for (int a : as) {
+      int best = -1;
+      double bd = 1e18;
+      for (int b : bs)
+        if (b != a && (Center(a) - Center(b)).norm() < bd) { bd = (Center(a) - Center(b)).norm(); best = b; }
+      if (best >= 0) Add(GapRangeCost::Create(Shape(a), Shape(best), con->Num("min_m"), con->Num("max_m")), {Slot(a), Slot(best)});
+    }
+  }
+  void Facing() {
+    auto as = TargetItems(*con, "a", *ctx, "");
+    auto bs = TargetItems(*con, "b", *ctx, "");
+    for (int a : as) {
+      const Item& it = scene.furniture[a];
+      if (it.orientation == Orientation::kSymmetric) continue;
+      bool axial = it.orientation == Orientation::kAxial;
+      double tol = 0.7 * con->Num("angle_deg");
+      if (bs.size() == 1 && bs[0] != a) {
+        Add(FacingItemCost::Create(Shape(a), Shape(bs[0]), tol, axial), {Slot(a), Slot(bs[0])});
+      } else {
+        Vec2 q;
+        if (!con->Sel("b").empty() && SelectorPoint(con->Sel("b")[0], *ctx, &q))
+          Add(FacingPointCost::Create(Shape(a), q, tol, axial), {Slot(a)});
+      }
+    }
+  }
+  void Aligned() {
+    std::string rel = con->Str("relation", "parallel");
+    auto r = rel == "parallel" ? RelativeYawCost::kParallel : rel == "perpendicular" ? RelativeYawCost::kPerpendicular : RelativeYawCost::kRightAngle;
+    for (int a : TargetItems(*con, "a", *ctx, ""))
+      for (int b : TargetItems(*con, "b", *ctx, ""))
+        if (a != b) Add(RelativeYawCost::Create(Shape(a).dyaw, Shape(b).dyaw, r), {Slot(a), Slot(b)});
+  }
+  void ClusterTerm() {
+    const f2s::Cluster* cl = set.FindCluster(con->Str("cluster"));
+    if (!cl) return;
+    int anchor = scene.ItemIndex(cl->anchor);
+    for (int i : ClusterItems(*cl, scene))
+      if (i != anchor) Add(GapRangeCost::Create(Shape(i), Shape(anchor), 0.0, con->Num("radius_m")), {Slot(i), Slot(anchor)});
+  }
+  void Viewing() {
+    auto viewers = TargetItems(*con, "viewer", *ctx, "");
+    if (viewers.empty()) return;
+    int v = viewers[0];
+    for (int s : TargetItems(*con, "screen", *ctx, "")) {
+      Add(CenterRangeCost::Create(Shape(s), Shape(v), con->Num("min_m"), con->Num("max_m")), {Slot(s), Slot(v)});
+      Add(FacingItemCost::Create(Shape(s), Shape(v), 0.7 * con->Num("angle_deg"), false), {Slot(s), Slot(v)});
+    }
+  }
+  void ZoneFree() {
+    const Zone* z = set.FindZone(con->Sel("targets")[0].name);
+    int anchor = scene.ItemIndex(z->anchor);
+    if (!z || anchor < 0) return;
+    double w = z->width, d = z->depth;
+    auto sz = con->sizes.find("size_m");
+    if (sz != con->sizes.end()) { w = sz->second.first; d = sz->second.second; }
+    double maxd = con->HasNum("max_distance_m") ? con->Num("max_distance_m") : z->max_distance;
+    CheckResult r = CheckZoneFree(*con, *ctx);
+    Vec2 c = layout->items[anchor].box.pose.ToWorld(0.0, layout->items[anchor].box.half_d + 0.5 * d + 0.05);
+    double yaw = layout->items[anchor].box.pose.phi;
+    if (r.data.contains("rectangle")) {
+      c = Vec2(r.data["rectangle"]["center"][0].get<double>(), r.data["rectangle"]["center"][1].get<double>());
+      yaw = -DegToRad(r.data["rectangle"]["angle_deg"].get<double>());
+    }
+    int slot = poses->ZoneSlot(z->id + "#" + con->id, mode->id, c, yaw, 0.5 * w, 0.5 * d);
+    BoxShape rect = poses->slots()[slot].zone_shape;
+    Add(BoxInFloorCost::Create(rect, room.floor, 0.005), {slot});
+    for (int i : Obstacles())
+      if (Near(Vec2(poses->slots()[slot].p[0], poses->slots()[slot].p[1]), Radius(rect), i))
+        Add(BoxPairOverlapCost::Create(rect, Shape(i), 0.005), {slot, Slot(i)});
+    Add(GapRangeCost::Create(rect, Shape(anchor), -1e9, maxd - 0.01), {slot, Slot(anchor)});
+  }
+  void ZoneSeparation() {
+    const Zone* za = set.FindZone(con->Sel("a")[0].name);
+    const Zone* zb = set.FindZone(con->Sel("b")[0].name);
+    const f2s::Cluster* ca = za ? set.FindCluster(za->cluster) : nullptr;
+    const f2s::Cluster* cb = zb ? set.FindCluster(zb->cluster) : nullptr;
+    if (!ca || !cb) return;
+    for (int i : ClusterItems(*ca, scene))
+      for (int j : ClusterItems(*cb, scene))
+        if (i != j) Add(GapRangeCost::Create(Shape(i), Shape(j), con->Num("min_m") + 0.01, 1e9), {Slot(i), Slot(j)});
+  }
+  void Workflow() {
+    std::vector<int> items;
+    for (const auto& s : con->Sel("sequence"))
+      if (s.kind == SelectorKind::kItem && scene.ItemIndex(s.name) >= 0) items.push_back(scene.ItemIndex(s.name));
+    for (size_t k = 1; k < items.size(); ++k)
+      Add(CenterRangeCost::Create(Shape(items[k - 1]), Shape(items[k]), 0.0, 0.0), {Slot(items[k - 1]), Slot(items[k])}, 0.05);
+  }
+  void Daylight() {
+    for (int i : TargetItems(*con, "targets", *ctx, "")) {
+      const Opening* best = nullptr;
+      double bd = 1e18;
+      for (const auto& o : room.openings)
+        if (o.kind == OpeningKind::kWindow && (room.OpeningCenter(o) - Center(i)).norm() < bd) {
+          bd = (room.OpeningCenter(o) - Center(i)).norm();
+          best = &o;
+        }
+      if (best) Add(PointRangeCost::Create(Shape(i), room.OpeningCenter(*best), 0.0, con->Num("max_m") + 0.5 * Shape(i).hd), {Slot(i)});
+    }
+  }
+  void Glare() {
+    bool with_screen = con->HasSel("screen");
+    for (int v : TargetItems(*con, "viewer", *ctx, "")) {
+      if (scene.furniture[v].orientation == Orientation::kSymmetric) continue;
+      for (const auto& o : room.openings) {
+        if (o.kind != OpeningKind::kWindow) continue;
+        Add(GlareCost::Create(Shape(v), room.OpeningCenter(o), con->Num("angle_deg") + 5, 1.0), {Slot(v)});
+        if (with_screen) Add(GlareCost::Create(Shape(v), room.OpeningCenter(o), con->Num("angle_deg") + 5, -1.0), {Slot(v)});
+      }
+    }
+  }
+  void Acoustic() {
+    for (int a : TargetItems(*con, "a", *ctx, ""))
+      for (int b : TargetItems(*con, "b", *ctx, ""))
+        if (a != b) Add(GapRangeCost::Create(Shape(a), Shape(b), con->Num("min_m") + 0.01, 1e9), {Slot(a), Slot(b)});
+  }
+  void Heat() {
+    for (const auto& h : room.heat_sources) {
+      Box zone = h.footprint;
+      zone.half_w += con->Num("clearance_m");
+      zone.half_d += con->Num("clearance_m");
+      AvoidPolygon(BoxPolygon(zone), 0.005, h.bottom);
+      Box far = h.footprint;
+      far.half_w += con->Num("min_m");
+      far.half_d += con->Num("min_m");
+      for (int i : TargetItems(*con, "targets", *ctx, ""))
+        if (poses->RootOf(i) == i) Add(BoxPolygonOverlapCost::Create(Shape(i), BoxPolygon(far), 0.005), {Slot(i)});
+    }
+  }
+  void Sightline() {
+    if (!con->Flag("clear")) return;
+    Vec2 a, b;
+    if (con->Sel("from").empty() || con->Sel("to").empty() || !SelectorPoint(con->Sel("from")[0], *ctx, &a) ||
+        !SelectorPoint(con->Sel("to")[0], *ctx, &b))
+      return;
+    Vec2 d = b - a;
+    if (d.norm() < 1e-6) return;
+    Vec2 m = 0.5 * (a + b);
+    Box seg{Pose2<double>{m.x(), m.y(), std::atan2(d.x(), d.y())}, 0.02, 0.5 * d.norm()};
+    std::set<int> ends;
+    for (int i : ResolveItems(con->Sel("from"), scene, set)) ends.insert(poses->RootOf(i));
+    for (int i : ResolveItems(con->Sel("to"), scene, set)) ends.insert(poses->RootOf(i));
+    double h = con->Num("height_m");
+    for (const auto& g : layout->items) {
+      if (ends.count(poses->RootOf(g.index)) || g.bottom > h || g.top < h || scene.furniture[g.index].category == "rug") continue;
+      Add(BoxPolygonOverlapCost::Create(Shape(g.index), BoxPolygon(seg), 0.01), {Slot(g.index)});
+    }
+  }
+
+  void Dispatch() {
+    const std::string& k = con->kind;
+    if (k == "inside_room") InsideRoom();
+    else if (k == "no_overlap") NoOverlap();
+    else if (k == "supported") Supported();
+    else if (k == "against_wall") AgainstWall();
+    else if (k == "wall_mount_solid") WallMountSolid();
+    else if (k == "door_swing_clear") DoorSwing();
+    else if (k == "door_approach_clear") DoorApproach();
+    else if (k == "threshold_clear") Threshold();
+    else if (k == "window_clear") WindowClear();
+    else if (k == "use_face_open") UseFace();
+    else if (k == "path_clearance") Path();
+    else if (k == "clearance_zone") ClearanceZone();
+    else if (k == "near") NearTerm();
+    else if (k == "facing") Facing();
+    else if (k == "aligned") Aligned();
+    else if (k == "cluster_coherent") ClusterTerm();
+    else if (k == "viewing") Viewing();
+    else if (k == "zone_free") ZoneFree();
+    else if (k == "zone_separation") ZoneSeparation();
+    else if (k == "workflow") Workflow();
+    else if (k == "daylight") Daylight();
+    else if (k == "glare") Glare();
+    else if (k == "acoustic_separation") Acoustic();
+    else if (k == "heat_clearance") Heat();
+    else if (k == "sightline") Sightline();
+    // size_ratio, body_fit, reach, visual_balance: checked, not optimized.
+  }
+};
+
+}  // namespace
+
+std::vector<Term> BuildTerms(const Scene& scene, const RoomModel& room, const ConstraintSet& set, PoseTable* poses,
+                             const TermOptions& options) {
+  Builder b{scene, room, set, poses, options, {}};
+  for (const auto& mode : set.modes) {
+    ModeLayout layout = BuildModeLayout(scene, mode);
+    CheckContext ctx(scene, room, set, mode, layout);
+    b.mode = &mode;
+    b.layout = &layout;
+    b.ctx = &ctx;
+    for (const auto& c : set.constraints) {
+      if (c.tier > options.max_tier || !c.InMode(mode.id)) continue;
+      b.con = &c;
+      b.Dispatch();
+    }
+  }
+  return std::move(b.terms);
+}
+
+}  // namespace f2s
