@@ -13,6 +13,7 @@
 #include "dsl/persona_table.h"
 #include "dsl/scene_io.h"
 #include "llm/json_extract.h"
+#include "llm/judge.h"
 
 #ifndef F2S_DEFAULT_SOURCE_DIR
 #define F2S_DEFAULT_SOURCE_DIR "."
@@ -270,6 +271,8 @@ std::string SystemPrompt() {
   o << kTaskDescription << "\n\n" << kOutputFormat << "\n\n";
   o << "The 17 criteria and their default tiers (T1 is satisfied first, T6 last):\n" << CriteriaReference() << "\n";
   o << "Constraint kinds and their parameters:\n" << KindReference() << "\n";
+  o << "Judge tools of llm_check and vlm_check (judged on the solved layout, reported, never optimized):\n"
+    << JudgeToolReference() << "\n";
   o << "Selectors (targets, a, b, from, to, doors, windows, screen, viewer, sequence):\n" << SelectorReference() << "\n";
   o << "Personas:\n" << PersonaReference() << "\n";
   o << "Scenes use metres, +X east, +Y up, +Z south, origin at the floor centre; facing is a compass bearing "

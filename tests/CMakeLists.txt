@@ -8,3 +8,5 @@ target_compile_definitions(test_llm_parse PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT
 f2s_test(llm cli_parse SOURCES llm/cli_parse_test.cc DEPS f2s_llm)
 target_compile_definitions(test_llm_cli_parse PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" F2S_TEST_BINARY="$<TARGET_FILE:f2s>")
 add_dependencies(test_llm_cli_parse f2s)
+f2s_test(llm judge SOURCES llm/judge_test.cc DEPS f2s_llm)
+target_compile_definitions(test_llm_judge PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
