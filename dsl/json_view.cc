@@ -195,6 +195,12 @@ Json ParseJsonText(const std::string& text, const std::string& file_label) {
     return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(file_label, "", DescribeParseError(text, e));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A literal like 1e400 overflows a double: nlohmann throws out_of_range
+    // (406), not parse_error, and gives no position.
+    std::string msg = e.what();
+    auto p = msg.find("number overflow");
+    throw InputError(file_label, "", "invalid JSON: " + (p == std::string::npos ? msg : msg.substr(p)));
   }
 }
 
