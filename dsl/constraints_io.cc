@@ -70,8 +70,9 @@ std::vector<std::string> Ids(const ConstraintSet& s, const std::string& what) {
 
 std::string UnknownRef(const ConstraintSet& s, const std::string& what, const std::string& id) {
   auto ids = Ids(s, what);
+  std::string plural = what == "activity" ? "activities" : what + "s";
   return "unknown " + what + " \"" + id + "\"; " +
-         (ids.empty() ? "the file declares no " + what + "s" : "declared: " + JoinQuoted(ids));
+         (ids.empty() ? "the file declares no " + plural : "declared: " + JoinQuoted(ids));
 }
 
 std::string CheckedId(const JsonView& v, std::set<std::string>* seen) {
@@ -150,6 +151,7 @@ std::string ResolvePersonaRef(const ConstraintSet& set, const std::string& ref, 
     if (param.size() > s.size() && param.compare(param.size() - s.size(), s.size(), s) == 0) {
       part = s.substr(1);
       param = param.substr(0, param.size() - s.size());
+      break;  // one suffix: "x.max.min" is an unknown parameter, not x.max
     }
   }
   const ParamInfo* info = FindPersonaParameter(param);

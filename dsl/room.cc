@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "dsl/input_error.h"
+#include "dsl/json_view.h"
 #include "geometry/distance.h"
 
 namespace f2s {
@@ -330,6 +331,18 @@ void InferPlacements(Scene* scene, const RoomModel& room, const std::string& fil
     for (const auto& corner : b.Corners()) gap = std::min(gap, room.floor.BoundaryDistance(corner));
     it.placement.kind = gap <= 0.05 ? PlacementKind::kWall : PlacementKind::kFloor;
   }
+  // Given `on:` placements must not loop (a on b on a); each item of a loop
+  // finds itself within n steps (every parent exists by now).
+  const size_t n = scene->furniture.size();
+  for (size_t i = 0; i < n; ++i) {
+    std::string chain = scene->furniture[i].name;
+    int cur = int(i);
+    for (size_t steps = 0; steps <= n && scene->furniture[cur].placement.kind == PlacementKind::kOn; ++steps) {
+      cur = scene->ItemIndex(scene->furniture[cur].placement.parent);
+      chain += " on " + scene->furniture[cur].name;
+      if (cur == int(i)) throw InputError(file, ItemPtr(int(i)) + "/placement", "placement cycle: " + chain);
+    }
+  }
 }
 
 void ValidateItemsAgainstRoom(const Scene& scene, const RoomModel& room, const std::string& file) {
@@ -352,7 +365,7 @@ void ValidateItemsAgainstRoom(const Scene& scene, const RoomModel& room, const s
     if (it.placement.kind != PlacementKind::kWall) check_fit(it.dimensions, ItemPtr(int(i)) + "/dimensions", "item \"" + it.name + "\":");
     for (const auto& [state, st] : it.states)
       if (st.dimensions && it.placement.kind != PlacementKind::kWall)
-        check_fit(*st.dimensions, ItemPtr(int(i)) + "/states/" + state + "/dimensions",
+        check_fit(*st.dimensions, ItemPtr(int(i)) + "/states/" + EscapePointerToken(state) + "/dimensions",
                   "item \"" + it.name + "\" in state \"" + state + "\":");
   }
 }

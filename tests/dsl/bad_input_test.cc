@@ -56,6 +56,8 @@ const std::vector<BadCase>& Cases() {
        {"1e+300 is out of range", "|x| <= 1e6"}},
       {"constraints_infinite_number.json", Stage::kConstraints, "",
        {"invalid JSON", "number overflow", "1e400"}},
+      {"constraints_nan_literal.json", Stage::kConstraints, "",
+       {"invalid JSON at line 4, column 101", "invalid literal"}},
       {"constraints_string_for_number.json", Stage::kConstraints, "/constraints/0/depth_m",
        {"expected a number or \"persona:<id>.<param>\", got \"0.9\""}},
       {"constraints_wrong_format.json", Stage::kConstraints, "/format",
@@ -179,6 +181,160 @@ TEST(BadInputOptional, SelectorMatchingNothingIsAcceptedWhenOptional) {
   j = ReadJsonFile(FixturePath("bad/constraints_missing_door.json"));
   j["constraints"][0]["optional"] = true;
   EXPECT_THROW(BindToScene(ParseConstraints(j, "optional.json"), scene), InputError);
+}
+
+// --- Bad input written inline: each expects an exact pointer and message. ---
+
+// Loads `j` as a scene (when it has room_structure) or as a constraint file
+// bound to small_room; returns "pointer | message" of the InputError.
+std::string ErrorOf(const Json& j) {
+  try {
+    if (j.contains("room_structure")) {
+      SceneFromJson(j, "inline.json");
+    } else {
+      Scene scene = LoadScene(FixturePath(kBindScene));
+      BindToScene(ParseConstraints(j, "inline.json"), scene);
+    }
+  } catch (const InputError& e) {
+    return e.pointer() + " | " + e.detail();
+  } catch (const std::exception& e) {
+    return std::string("non-InputError: ") + e.what();
+  }
+  return "<no error>";
+}
+
+Json Constraints(const std::vector<Json>& list, const Json& extra = Json::object()) {
+  Json j = {{"format", "function2scene/constraints@1"}, {"constraints", Json::array()}};
+  for (const auto& c : list) j["constraints"].push_back(c);
+  for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
+  return j;
+}
+
+void ExpectError(const Json& j, const std::string& pointer, const std::string& part) {
+  std::string e = ErrorOf(j);
+  EXPECT_EQ(e.substr(0, e.find(" | ")), pointer) << e;
+  EXPECT_NE(e.find(part), std::string::npos) << "lacks [" << part << "]: " << e;
+}
+
+TEST(BadInputInline, KindSpecificRules) {
+  Json near = {{"id", "n"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "desk"}, {"b", "office_chair"},
+               {"min_m", 0.8}, {"max_m", 0.5}};
+  ExpectError(Constraints({near}), "/constraints/0/min_m", "min_m is larger than max_m");
+  Json facing = {{"id", "f"}, {"criterion", "S3"}, {"kind", "facing"}, {"a", "office_chair"}, {"b", "desk"},
+                 {"angle_deg", 200}};
+  ExpectError(Constraints({facing}), "/constraints/0/angle_deg", "expected an angle in [0, 180] degrees");
+  Json missing = {{"id", "m"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "desk"}, {"b", "office_chair"}};
+  ExpectError(Constraints({missing}), "/constraints/0", "kind \"near\" requires \"max_m\"");
+  Json neg = {{"id", "m"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "desk"}, {"depth_m", -0.5}};
+  ExpectError(Constraints({neg}), "/constraints/0/depth_m", "expected a non-negative number, got -0.5");
+  Json side = {{"id", "s"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "desk"}, {"depth_m", 0.5},
+               {"side", "top"}};
+  ExpectError(Constraints({side}), "/constraints/0/side", "accepted values: \"front\", \"back\", \"left\", \"right\"");
+  Json zone = {{"id", "z"}, {"criterion", "A1"}, {"kind", "zone_free"}, {"targets", "desk"}};
+  ExpectError(Constraints({zone}), "/constraints/0/targets", "expected \"zone:<id>\" selectors");
+  Json cl = {{"id", "c"}, {"criterion", "S3"}, {"kind", "cluster_coherent"}};
+  ExpectError(Constraints({cl}), "/constraints/0", "cluster_coherent needs \"cluster\"");
+  Json cl2 = {{"id", "c"}, {"criterion", "S3"}, {"kind", "cluster_coherent"}, {"cluster", "nope"}};
+  ExpectError(Constraints({cl2}), "/constraints/0", "unknown cluster \"nope\"");
+  Json wf = {{"id", "w"}, {"criterion", "A3"}, {"kind", "workflow"}};
+  ExpectError(Constraints({wf}), "/constraints/0", "workflow needs \"sequence\" or an \"activity\" with a sequence");
+  Json reach = {{"id", "r"}, {"criterion", "E3"}, {"kind", "reach"}, {"targets", "desk"}, {"persona", "ghost"}};
+  ExpectError(Constraints({reach}), "/constraints/0/persona", "unknown persona \"ghost\"");
+  Json llm = {{"id", "l"}, {"criterion", "E1"}, {"kind", "llm_check"}, {"tool", "vibe_check"}};
+  ExpectError(Constraints({llm}), "/constraints/0/tool", "unknown value \"vibe_check\"");
+  Json act = {{"id", "a"}, {"criterion", "S1"}, {"kind", "inside_room"}, {"activity", "cooking"}};
+  ExpectError(Constraints({act}), "/constraints/0/activity", "unknown activity \"cooking\"; the file declares no activities");
+  Json weight = {{"id", "w"}, {"criterion", "S1"}, {"kind", "inside_room"}, {"weight", 0}};
+  ExpectError(Constraints({weight}), "/constraints/0/weight", "expected a positive number, got 0");
+  Json tier = {{"id", "t"}, {"criterion", "S1"}, {"kind", "inside_room"}, {"tier", 2.5}};
+  ExpectError(Constraints({tier}), "/constraints/0/tier", "expected an integer, got 2.5");
+  Json sel = {{"id", "s"}, {"criterion", "S1"}, {"kind", "inside_room"}, {"targets", {"desk", "item:chair"}}};
+  ExpectError(Constraints({sel}), "/constraints/0/targets/1", "unknown selector \"item:chair\"");
+  Json empty = {{"id", "s"}, {"criterion", "S1"}, {"kind", "inside_room"}, {"targets", Json::array()}};
+  ExpectError(Constraints({empty}), "/constraints/0/targets", "expected at least one selector");
+  ExpectError(Json{{"format", "function2scene/constraints@1"}}, "", "missing required key \"constraints\"");
+  ExpectError(Constraints({}, {{"zones", {{{"id", "z"}, {"cluster", "none"}}}}}), "/zones/0/cluster",
+              "unknown cluster \"none\"; the file declares no clusters");
+}
+
+TEST(BadInputInline, BindingToTheScene) {
+  Json ok = {{"id", "k"}, {"criterion", "S1"}, {"kind", "inside_room"}};
+  ExpectError(Constraints({ok}, {{"modes", {{{"id", "n"}, {"moves", {"coffee_table", "piano"}}}}}}), "/modes/0/moves/1",
+              "\"piano\" is not an item of the scene");
+  ExpectError(Constraints({ok}, {{"modes", {{{"id", "n"}, {"states", {{"bed", "deployed"}}}}}}}), "/modes/0/states/bed",
+              "\"bed\" is not an item of the scene");
+  ExpectError(Constraints({ok}, {{"modes", {{{"id", "n"}, {"states", {{"desk", "raised"}}}}}}}), "/modes/0/states/desk",
+              "item \"desk\" has no state \"raised\"; it declares no states");
+  ExpectError(Constraints({ok}, {{"clusters", {{{"id", "c"}, {"anchor", "table"}}}}}), "/clusters/0/anchor",
+              "\"table\" is not an item of the scene");
+  ExpectError(Constraints({ok}, {{"clusters", {{{"id", "c"}, {"anchor", "desk"}, {"members", {"office_chair", "pc"}}}}}}),
+              "/clusters/0/members/1", "\"pc\" is not an item of the scene");
+  ExpectError(Constraints({ok}, {{"activities", {{{"id", "a"}, {"objects", {"desk", "pc"}}}}}}), "/activities/0/objects/1",
+              "\"pc\" is not an item of the scene");
+  Json win = {{"id", "w"}, {"criterion", "N1"}, {"kind", "daylight"}, {"targets", "desk"}, {"windows", "window:door_main"}};
+  ExpectError(Constraints({win}), "/constraints/0/windows", "\"door_main\" is not a window of the scene; it has: \"window_n\"");
+  Json allow = {{"id", "o"}, {"criterion", "S1"}, {"kind", "no_overlap"}, {"allow", Json::array({Json::array({"office_chair", "table"})})}};
+  ExpectError(Constraints({allow}), "/constraints/0/allow", "\"table\" is not an item of the scene");
+  Json wall = {{"id", "w"}, {"criterion", "S2"}, {"kind", "against_wall"}, {"targets", "desk"}, {"wall", "door_main"}};
+  ExpectError(Constraints({wall}), "/constraints/0/wall", "\"door_main\" is not a wall of the scene");
+  Json zone = {{"id", "z"}, {"criterion", "S1"}, {"kind", "inside_room"}, {"targets", "category:sofa"}};
+  EXPECT_EQ(ErrorOf(Constraints({zone})), "<no error>");  // sofa_bed infers "sofa"
+}
+
+TEST(BadInputInline, SceneStructureAndItems) {
+  Json base = ReadJsonFile(FixturePath("bad_base.scene.json"));
+  EXPECT_EQ(ErrorOf(base), "<no error>");
+  Json j = base;
+  j["furniture"][0]["states"] = {{"half/open", {{"dimensions", {3.2, 0.75, 3.2}}}}};
+  ExpectError(j, "/furniture/0/states/half~1open/dimensions", "in state \"half/open\"");
+  j = base;
+  j["furniture"][0]["placement"] = "on:office_chair";
+  j["furniture"][1]["placement"] = "on:desk";
+  ExpectError(j, "/furniture/0/placement", "placement cycle: desk on office_chair on desk");
+  // An item leading into the loop is not the culprit: the loop's first member is.
+  Json lamp = f2s_test::Item("lamp", -1.2, 1.25, -1.15, 0.2, 0.5, 0.2);
+  lamp["placement"] = "on:desk";
+  j["furniture"].insert(j["furniture"].begin(), lamp);
+  ExpectError(j, "/furniture/1/placement", "placement cycle: desk on office_chair on desk");
+  j = base;
+  j["furniture"][0]["placement"] = "on:desk";
+  ExpectError(j, "/furniture/0/placement", "an item cannot be placed on itself");
+  j = base;
+  j["furniture"][0]["name"] = "";
+  ExpectError(j, "/furniture/0/name", "expected a non-empty name");
+  j = base;
+  j["furniture"][0]["orientation"] = "radial";
+  ExpectError(j, "/furniture/0/orientation", "accepted values: \"directional\", \"axial\", \"symmetric\"");
+  j = base;
+  j["furniture"][0]["poses"] = {{"night", {{"location", {0, 0.375, 0}}, {"yaw", 1}}}};
+  ExpectError(j, "/furniture/0/poses/night/yaw", "unknown key \"yaw\"");
+  j = base;
+  j["furniture"][0]["location"] = {1, 2};
+  ExpectError(j, "/furniture/0/location", "expected an array of 3 numbers, got an array of 2");
+  j = base;
+  j["room_structure"][2]["name"] = "wall_n";
+  ExpectError(j, "/room_structure/2/name", "duplicate name \"wall_n\"");
+  j = base;
+  j["room_structure"].push_back({{"name", "sofa"}, {"location", {0, 0, 0}}, {"dimensions", {1, 1, 1}}});
+  ExpectError(j, "/room_structure/6", "cannot tell the kind of \"sofa\"");
+  j = base;
+  j["room_structure"][5]["swing"] = "inwards";
+  ExpectError(j, "/room_structure/5/swing", "accepted values: \"in\", \"out\", \"sliding\", \"none\"");
+  j = base;
+  j["room_structure"][5]["location"] = {2.3, 1.05, 1.55};  // on wall_s's line, 0.2 m beyond its end
+  ExpectError(j, "/room_structure/5/location", "lies beyond the ends of wall \"wall_s\"");
+  j = base;
+  j["room_structure"][0]["polygon"] = {{0, 0}, {3, 0}, {0, 1}, {1, 2}};  // edges 1 and 3 cross, area 1
+  ExpectError(j, "/room_structure/0/polygon", "cross");
+  j = base;
+  j["room_structure"] = Json::array({j["room_structure"][1], j["room_structure"][3]});
+  ExpectError(j, "/room_structure", "cannot derive the floor");
+  j = base;
+  j["room_structure"][2]["location"] = {6.05, 1.25, 0};  // wall_e moved 4 m east
+  ExpectError(j, "/room_structure/1", "walls \"wall_e\" and \"wall_n\" do not meet");
+  j = base;
+  j["furniture"] = Json::object();
+  ExpectError(j, "/furniture", "expected an array, got object");
 }
 
 // --- Mutations: whatever is done to a valid file, the loaders answer with an

@@ -176,6 +176,13 @@ TEST(PersonaErrors, MinMaxOnANumberParameter) {
   EXPECT_NE(msg.find("applies only to range parameters"), std::string::npos) << msg;
 }
 
+TEST(PersonaErrors, OnlyOneRangeSuffix) {
+  std::string msg;
+  EXPECT_EQ(ErrorPointer(FileWith(Json::array({Path("persona:owner.seat_height_m.max.min")})), &msg),
+            "/constraints/0/min_width_m");
+  EXPECT_NE(msg.find("unknown persona parameter \"seat_height_m.max\""), std::string::npos) << msg;
+}
+
 TEST(PersonaErrors, MalformedReference) {
   std::string msg;
   EXPECT_EQ(ErrorPointer(FileWith(Json::array({Path("persona:owner")})), &msg), "/constraints/0/min_width_m");
