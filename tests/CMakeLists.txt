@@ -22,3 +22,4 @@ target_compile_definitions(test_llm_cli_parse PRIVATE F2S_TEST_SOURCE_DIR="${PRO
 add_dependencies(test_llm_cli_parse f2s)
 f2s_test(llm judge SOURCES llm/judge_test.cc DEPS f2s_llm)
 target_compile_definitions(test_llm_judge PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+f2s_test(dsl format_doc SOURCES dsl/format_doc_test.cc DEPS f2s_dsl)
