@@ -12,7 +12,6 @@
 #include "dsl/constraints_io.h"
 #include "dsl/persona_table.h"
 #include "dsl/scene_io.h"
-#include "llm/json_extract.h"
 #include "llm/judge.h"
 
 #ifndef F2S_DEFAULT_SOURCE_DIR
@@ -374,79 +373,33 @@ ParseResult ParseBrief(LlmClient& client, const std::string& brief, const ParseO
   const std::string label = options.output_path.empty() ? std::string("constraints (model answer)") : options.output_path;
   const std::string out_dir = options.output_path.empty() ? std::string(".") : fs::path(options.output_path).parent_path().string();
 
-  std::vector<ChatMessage> messages = BuildParseMessages(brief, example, scene_json);
   ChatRequest request;
   request.purpose = "parse brief";
   request.json_schema = ConstraintFileSchema();
   request.schema_name = "function2scene_constraints";
+  AskOptions ask;
+  ask.what = "constraint file";
+  ask.label = label;
+  ask.repair_rounds = options.repair_rounds;
+  if (!options.output_path.empty()) ask.raw_answer_path = options.output_path + ".raw.txt";
 
-  ParseResult result;
-  std::string last_raw;
-  auto save_raw = [&]() -> std::string {
-    if (options.output_path.empty() || last_raw.empty()) return "";
-    std::string path = options.output_path + ".raw.txt";
-    try {
-      WriteFileAtomically(path, last_raw);
-    } catch (const InputError&) {
-      return "";
-    }
-    return path;
+  ConstraintSet set;
+  auto validate = [&](Json* doc) {
+    // Normalize what the model cannot know: where the files are.
+    if (!doc->contains("format")) (*doc)["format"] = kFormat;
+    doc->erase("scene");
+    doc->erase("brief");
+    if (!options.scene_path.empty()) (*doc)["scene"] = RelativeTo(options.scene_path, out_dir);
+    if (!options.brief_path.empty()) (*doc)["brief"] = RelativeTo(options.brief_path, out_dir);
+    return ValidateConstraintJson(*doc, label, scene ? &*scene : nullptr, options.max_reported_errors, &set);
   };
-
-  std::vector<std::string> errors;
-  for (int round = 1; round <= 1 + std::max(0, options.repair_rounds); ++round) {
-    request.messages = messages;
-    ChatResponse answer;
-    try {
-      answer = client.Chat(request);
-    } catch (const LlmError& e) {
-      std::string saved = save_raw();
-      throw ParseFailure(std::string(e.what()) + (saved.empty() ? "" : "; the previous answer was saved to " + saved), saved);
-    }
-    last_raw = answer.content;
-    result.rounds = round;
-
-    errors.clear();
-    Json doc;
-    try {
-      doc = ExtractJson(answer.content, label);
-    } catch (const InputError& e) {
-      errors.push_back(std::string("the answer is not a JSON object: ") + e.detail());
-    }
-    if (errors.empty() && !doc.is_object()) errors.push_back("the answer is JSON but not an object");
-    if (errors.empty()) {
-      // Normalize what the model cannot know: where the files are.
-      if (!doc.contains("format")) doc["format"] = kFormat;
-      doc.erase("scene");
-      doc.erase("brief");
-      if (!options.scene_path.empty()) doc["scene"] = RelativeTo(options.scene_path, out_dir);
-      if (!options.brief_path.empty()) doc["brief"] = RelativeTo(options.brief_path, out_dir);
-      ConstraintSet set;
-      errors = ValidateConstraintJson(doc, label, scene ? &*scene : nullptr, options.max_reported_errors, &set);
-      if (errors.empty()) {
-        result.constraints = std::move(doc);
-        result.set = std::move(set);
-        return result;
-      }
-    }
-    if (answer.finish_reason == "length")
-      errors.push_back("the answer was cut off at the token limit (raise F2S_LLM_MAX_TOKENS, or use a model with a longer context)");
-    if (round == 1 + options.repair_rounds) break;
-    for (const auto& e : errors) result.repaired.push_back(e);
-    // The repair round: the model sees its own answer and every error.
-    std::string fix = "Your answer is not a valid constraint file. The validator reported:\n";
-    for (const auto& e : errors) fix += "- " + e + "\n";
-    fix += "\nFix every error and answer with the complete corrected constraint file (every constraint, not only the "
-           "fixed ones) as one JSON object, with no prose.";
-    messages.push_back(ChatMessage::Text("assistant", StripThinking(answer.content)));
-    messages.push_back(ChatMessage::Text("user", fix));
-  }
-  std::string saved = save_raw();
-  std::string msg = "the model's constraint file is invalid after " + std::to_string(result.rounds) +
-                    (result.rounds == 1 ? " answer: " : " answers: ") + errors.front();
-  if (errors.size() > 1) msg += " (and " + std::to_string(errors.size() - 1) + " more)";
-  msg += saved.empty() ? "" : "; raw answer saved to " + saved;
-  throw ParseFailure(msg, saved);
+  AskResult a = AskJson(client, BuildParseMessages(brief, example, scene_json), request, validate, ask);
+  ParseResult result;
+  result.constraints = std::move(a.value);
+  result.set = std::move(set);
+  result.rounds = a.rounds;
+  result.repaired = std::move(a.repaired);
+  return result;
 }
 
 }  // namespace f2s::llm

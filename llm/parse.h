@@ -17,21 +17,13 @@
 
 #include "dsl/constraints.h"
 #include "dsl/scene.h"
+#include "llm/ask.h"
 #include "llm/client.h"
 
 namespace f2s::llm {
 
-// A parse that did not produce a valid file. `raw_answer_path` is empty when
-// nothing was saved.
-class ParseFailure : public std::runtime_error {
- public:
-  ParseFailure(const std::string& what, std::string raw_answer_path)
-      : std::runtime_error(what), raw_answer_path_(std::move(raw_answer_path)) {}
-  const std::string& raw_answer_path() const { return raw_answer_path_; }
-
- private:
-  std::string raw_answer_path_;
-};
+// A parse that did not produce a valid file (see llm/ask.h).
+using ParseFailure = AnswerFailure;
 
 struct OneShotExample {
   std::string dir;

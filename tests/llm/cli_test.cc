@@ -1,4 +1,4 @@
-// `f2s parse` end to end: the real binary against the stand-in server.
+// `f2s parse` and `f2s room` end to end: the real binary against the stand-in server.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -6,6 +6,7 @@
 
 #include "dsl/constraints_io.h"
 #include "dsl/scene_io.h"
+#include "llm/room.h"
 #include "tests/llm/fake_server.h"
 
 namespace f2s {
@@ -129,6 +130,34 @@ TEST(CliParse, BadInputFailsBeforeAnyCall) {
   EXPECT_EQ(badscene.exit_code, 2);
   EXPECT_NE(badscene.err.find("bad_scene.json"), std::string::npos) << badscene.err;
   EXPECT_TRUE(server.Requests().empty());
+}
+
+TEST(CliRoom, PauseThenResume) {
+  TempDir dir;
+  std::string desc = SourceDir() + "/examples/spare_room/brief.md";
+  std::string out = dir / "scene.json";
+  FakeOpenAiServer s1(json::array({Answer(R"({"width_m": 5, "depth_m": 4, "height_m": 2.5})", 100, 20),
+                                   Answer(llm::SpareRoomOpeningsExample().dump(), 200, 80)}));
+  CmdResult r = F2s(dir, Env(s1), "room " + desc + " -o " + out + " --pause");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("room: rectangle, 5 x 4 m, ceiling 2.5 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--resume " + dir / "scene.structure.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("llm: 2 calls (2 HTTP requests), 300 prompt + 100 completion tokens"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "scene.shell.json"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  json furniture = {{"furniture", ReadJsonFile(SourceDir() + "/examples/spare_room/scene.json")["furniture"]}};
+  FakeOpenAiServer s2(json::array({Answer(furniture.dump())}));
+  std::string constraints = SourceDir() + "/examples/spare_room/constraints.json";
+  CmdResult r2 = F2s(dir, Env(s2), "room " + desc + " -o " + out + " --resume " + (dir / "scene.structure.json") +
+                                      " --constraints " + constraints);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_NE(r2.out.find("wrote " + out + ": 16 furniture items"), std::string::npos) << r2.out;
+  BindToScene(LoadConstraints(constraints), LoadScene(out));
+
+  CmdResult both = F2s(dir, Env(s2), "room " + desc + " -o " + out + " --pause --resume x.json");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("exclude each other"), std::string::npos) << both.err;
 }
 
 }  // namespace
