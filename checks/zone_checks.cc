@@ -7,8 +7,45 @@
 #include "dsl/resolve.h"
 #include "geometry/distance.h"
 #include "geometry/free_space.h"
+#include "geometry/sat.h"
 
 namespace f2s {
+
+namespace {
+
+// A witness: the nearest lattice point (10 cm) around the anchor whose
+// rectangle passes the exact containment, overlap and distance tests. A
+// witness proves the zone free; only without one does the exact polygon
+// construction decide (it also proves infeasibility).
+bool FindWitness(const Box& anchor, double angle, double hw, double hd, double max_distance,
+                 const std::vector<ConvexPolygon>& obstacles, const Polygon& floor, Vec2* center) {
+  std::vector<Vec2> anchor_poly = BoxPolygon(anchor);
+  double reach = std::hypot(anchor.half_w, anchor.half_d) + max_distance + std::hypot(hw, hd);
+  std::vector<std::pair<double, Vec2>> cand;
+  const double step = 0.1;
+  int n = int(std::ceil(reach / step));
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      Vec2 c = anchor.pose.center() + Vec2(i * step, j * step);
+      if ((c - anchor.pose.center()).norm() > reach) continue;
+      cand.emplace_back((c - anchor.pose.center()).norm(), c);
+    }
+  std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (cand.size() > 1500) cand.resize(1500);
+  for (const auto& [dist, c] : cand) {
+    Box rect{Pose2<double>{c.x(), c.y(), -angle}, hw, hd};
+    auto poly = BoxPolygon(rect);
+    bool ok = true;
+    for (const auto& o : obstacles)
+      if (ConvexPenetration<double>(poly, o) > 0) { ok = false; break; }
+    if (!ok || BoxOutsideDepth(rect, floor) > 0 || ConvexConvexDistance(poly, anchor_poly) > max_distance) continue;
+    *center = c;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 FreeRectangle BestZoneRectangle(const Zone& z, double w, double d, double max_distance, const CheckContext& ctx) {
   int anchor = ctx.scene.ItemIndex(z.anchor);
@@ -19,7 +56,20 @@ FreeRectangle BestZoneRectangle(const Zone& z, double w, double d, double max_di
   const Box& ab = ctx.layout.items[anchor].box;
   // Anchor-aligned and world-aligned, either way round. The yaw of a box's
   // width axis in (x, z) is -phi (local +X maps to (cos phi, -sin phi)).
-  for (double angle : {-ab.pose.phi, 0.0})
+  const double angles[2] = {-ab.pose.phi, 0.0};
+  for (double angle : angles)
+    for (bool swap : {false, true}) {
+      double hw = 0.5 * (swap ? d : w), hd = 0.5 * (swap ? w : d);
+      Vec2 c;
+      if (FindWitness(ab, angle, hw, hd, max_distance, obstacles, ctx.room.floor, &c)) {
+        best.found = true;
+        best.center = c;
+        best.angle = angle + (swap ? 0.5 * kPi : 0.0);
+        best.feasible_area = -1;  // not measured: a witness suffices
+        return best;
+      }
+    }
+  for (double angle : angles)
     for (bool swap : {false, true}) {
       double hw = 0.5 * (swap ? d : w), hd = 0.5 * (swap ? w : d);
       Vec2 ax(std::cos(angle), std::sin(angle)), az(-std::sin(angle), std::cos(angle));
@@ -42,18 +92,15 @@ CheckResult CheckZoneFree(const Constraint& c, const CheckContext& ctx) {
   if (sz != c.sizes.end()) { w = sz->second.first; d = sz->second.second; }
   double maxd = c.HasNum("max_distance_m") ? c.Num("max_distance_m") : z->max_distance;
   FreeRectangle fr = BestZoneRectangle(*z, w, d, maxd, ctx);
-  auto hull = ZoneHull(*z, ctx);
-  std::vector<ConvexPolygon> obstacles;
-  for (auto& [id, poly] : ctx.Obstacles()) obstacles.push_back(poly);
-  FreeRegion in_zone = hull.size() >= 3 ? FreeArea(ctx.room.floor, hull, obstacles) : FreeRegion{};
-  r.data = {{"zone", z->id}, {"size_m", {w, d}}, {"free_floor_area_m2", in_zone.area}, {"feasible_centre_area_m2", fr.feasible_area}};
+  r.data = {{"zone", z->id}, {"size_m", {w, d}}};
+  if (fr.feasible_area >= 0) r.data["feasible_centre_area_m2"] = fr.feasible_area;
   if (fr.found) r.data["rectangle"] = {{"center", {fr.center.x(), fr.center.y()}}, {"angle_deg", RadToDeg(fr.angle)}};
   r.status = fr.found ? CheckStatus::kPass : CheckStatus::kFail;
-  r.measured = fr.feasible_area;
-  r.threshold = 0;
-  r.relation = ">";
-  r.unit = "m2";
-  r.margin = fr.found ? std::sqrt(fr.feasible_area) : -0.1;
+  r.measured = fr.found ? 1 : 0;
+  r.threshold = 1;
+  r.relation = ">=";
+  r.unit = "found";
+  r.margin = fr.found ? 0.0 : -0.1;
   if (!fr.found) AddOffender(&r, z->anchor);
   r.detail = fr.found ? "a free " + Fmt(w, 2) + " x " + Fmt(d, 2) + " m area fits near " + z->anchor
                       : "no free " + Fmt(w, 2) + " x " + Fmt(d, 2) + " m area within " + Fmt(maxd, 2) + " m of " + z->anchor;

@@ -112,6 +112,12 @@ ClearanceSolver::ClearanceSolver(const Polygon& floor, std::vector<ClearanceObst
     s.id = -1;
     sites_.push_back(s);
   }
+  for (auto& s : sites_) {
+    Vec2 lo = s.poly[0], hi = s.poly[0];
+    for (const auto& v : s.poly) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+    s.center = 0.5 * (lo + hi);
+    s.radius = 0.5 * (hi - lo).norm();
+  }
   size_t n = sites_.size();
   gaps_.assign(n, std::vector<Gap>(n));
   for (size_t i = 0; i < n; ++i)
@@ -289,8 +295,10 @@ ClearanceReport ClearanceSolver::Analyze(const PathEnd& s, const PathEnd& t, dou
 }
 
 bool ClearanceSolver::SegmentFree(const Vec2& a, const Vec2& b, double r) const {
-  for (const auto& s : sites_)
+  for (const auto& s : sites_) {
+    if (PointSegmentDistance(s.center, a, b) > s.radius + r) continue;  // far from this site
     if (SegmentSiteDistance(a, b, s.poly) < r - 1e-7) return false;
+  }
   return floor_.Contains(0.5 * (a + b));
 }
 

@@ -65,6 +65,8 @@ class ClearanceSolver {
     std::vector<Vec2> poly;  // 2 vertices for a wall edge
     Vec2 rep;                // a point inside the site
     int id;                  // obstacle id, -1 for walls
+    Vec2 center;             // bounding circle, for quick rejection
+    double radius;
   };
   struct Gap {
     double distance;

@@ -48,18 +48,27 @@ struct Solver {
 
   // One Ceres solve of the terms of tiers 1..tier on `scene`, in place.
   TierRecord SolveOnce(Scene* scene, int tier, int outer, int max_iterations) {
+    auto t_build = Clock::now();
     PoseTable poses(*scene, set);
     TermOptions to;
     to.max_tier = tier;
     std::vector<Term> terms = BuildTerms(*scene, room, set, &poses, to);
+    double build_s = Seconds(t_build);
     ceres::Problem::Options po;
     ceres::Problem problem(po);
     auto& slots = poses.slots();
     for (auto& s : slots) problem.AddParameterBlock(s.p.data(), 3);
     for (const auto& t : terms) {
+      // Lexicographic weights: every earlier tier two orders of magnitude
+      // above the next, T1 never below 1e4, and a multiplier (at most 10x)
+      // on earlier terms the exact checks found violated. Earlier tiers stay
+      // held without the ever larger weights that would ill-condition LM.
       double w = t.weight;
-      if (t.tier == 1) w *= 100.0;  // hard terms above soft ones
-      else if (t.tier < tier) w *= 10.0 * rho.emplace(std::make_pair(t.constraint, t.mode), 1.0).first->second;
+      if (t.tier < tier || t.tier == 1) {
+        double base = std::pow(100.0, std::min(3, tier - t.tier));
+        if (t.tier == 1) base = std::max(base, 1e4);
+        w *= base * rho.emplace(std::make_pair(t.constraint, t.mode), 1.0).first->second;
+      }
       std::vector<double*> blocks;
       for (int s : t.slots) blocks.push_back(slots[s].p.data());
       problem.AddResidualBlock(t.cost, new ceres::ScaledLoss(nullptr, w, ceres::TAKE_OWNERSHIP), blocks);
@@ -106,15 +115,22 @@ struct Solver {
     rec.cost_before = summary.initial_cost;
     rec.cost_after = summary.final_cost;
     rec.time_s = summary.total_time_in_seconds;
+    rec.build_s = build_s;
     return rec;
   }
 
-  Evaluation Eval(const Scene& s) const { return Evaluate(s, room, set); }
+  mutable double check_s = 0;
+  Evaluation Eval(const Scene& s) const {
+    auto t0 = Clock::now();
+    Evaluation e = Evaluate(s, room, set);
+    check_s += Seconds(t0);
+    return e;
+  }
 
   // Raise the multiplier of every earlier-tier term that the exact checks fail.
   void UpdateMultipliers(const Evaluation& e, int tier) {
     for (const auto& r : e.results)
-      if (r.tier < tier && r.fail()) rho[{r.id, r.mode}] = std::min(1e4, rho[{r.id, r.mode}] * 10.0 + 1.0);
+      if (r.tier < tier && r.fail()) rho[{r.id, r.mode}] = std::min(10.0, rho[{r.id, r.mode}] * 3.0);
   }
 
   bool HasNumericTier(int tier) const {
@@ -213,6 +229,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       total.iterations += rec.iterations;
       total.residual_evaluations += rec.residual_evaluations;
       total.time_s += rec.time_s;
+      total.build_s += rec.build_s;
       total.terms = rec.terms;
       cur_eval = s.Eval(cur);
       bool done = true;
@@ -238,15 +255,27 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     TierScore cs = TierScore::Of(cur_eval);
     // Accept when tiers 1..tier are lexicographically no worse than before.
     total.accepted = !best_score.BetterThan(cs, tier);
+    if (!total.accepted && opt.verbose) {
+      for (size_t k = 0; k < cur_eval.results.size() && k < best_eval.results.size(); ++k) {
+        const auto& a = best_eval.results[k];
+        const auto& b = cur_eval.results[k];
+        if (a.tier < tier && a.pass() && b.fail())
+          std::cerr << "f2s solve:   tier " << tier << " broke " << b.id << " (" << b.mode << "): " << b.detail << "\n";
+      }
+    }
     if (total.accepted) {
       best = cur;
       best_eval = cur_eval;
       best_score = cs;
     }
     total.failures_after = best_eval.failures_by_tier();
+    total.check_s = s.check_s;
+    s.check_s = 0;
     result.tiers.push_back(total);
     log("tier " + std::to_string(tier) + ": " + std::to_string(total.terms) + " terms, " +
-        std::to_string(total.iterations) + " iterations, T" + std::to_string(tier) + " passes " +
+        std::to_string(total.iterations) + " iterations (ceres " + std::to_string(total.time_s).substr(0, 5) +
+        " s, compile " + std::to_string(total.build_s).substr(0, 5) + " s, checks " + std::to_string(total.check_s).substr(0, 5) +
+        " s), T" + std::to_string(tier) + " passes " +
         std::to_string(best_eval.tiers[tier].passed) + "/" +
         std::to_string(best_eval.tiers[tier].passed + best_eval.tiers[tier].failed) +
         (total.accepted ? "" : " (rolled back: an earlier tier got worse)"));

@@ -33,6 +33,7 @@ struct TierRecord {
   int tier = 0;
   int iterations = 0, residual_evaluations = 0, terms = 0;
   double cost_before = 0, cost_after = 0, time_s = 0;
+  double build_s = 0, check_s = 0;  // compiling terms, exact checks
   bool accepted = true;
   std::array<int, 7> failures_after{};
 };
