@@ -73,6 +73,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     so.seed = o->seed;
     so.time_limit_s = o->time_limit;
     so.verbose = !o->quiet;
+    so.threads = o->threads;
     SolveResult r = SolveLayout(in.scene, in.room, *in.constraints, so);
     r.scene.description = Description(r.after, *in.constraints);
     WriteScene(r.scene, o->out);

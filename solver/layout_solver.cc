@@ -8,10 +8,12 @@
 #include <map>
 #include <random>
 #include <set>
+#include <thread>
 
 #include "checks/layout.h"
 #include "costs/relation_costs.h"
 #include "solver/lexicographic.h"
+#include "solver/moves.h"
 #include "solver/pose_table.h"
 #include "solver/term_builder.h"
 
@@ -46,8 +48,17 @@ struct Solver {
 
   bool OutOfTime() const { return Seconds(start) > opt.time_limit_s; }
 
-  // One Ceres solve of the terms of tiers 1..tier on `scene`, in place.
+  using Multipliers = std::map<std::pair<std::string, std::string>, double>;
+
   TierRecord SolveOnce(Scene* scene, int tier, int outer, int max_iterations) {
+    return SolveWith(scene, tier, outer, max_iterations, &rho, &result->trace);
+  }
+
+  // One Ceres solve of the terms of tiers 1..tier on `scene`, in place. Owns
+  // its own ceres::Problem; safe to run on several threads with separate
+  // multipliers and traces.
+  TierRecord SolveWith(Scene* scene, int tier, int outer, int max_iterations, Multipliers* rho,
+                       std::vector<IterationRecord>* trace) const {
     auto t_build = Clock::now();
     PoseTable poses(*scene, set);
     TermOptions to;
@@ -67,7 +78,7 @@ struct Solver {
       if (t.tier < tier || t.tier == 1) {
         double base = std::pow(100.0, std::min(3, tier - t.tier));
         if (t.tier == 1) base = std::max(base, 1e4);
-        w *= base * rho.emplace(std::make_pair(t.constraint, t.mode), 1.0).first->second;
+        w *= base * rho->emplace(std::make_pair(t.constraint, t.mode), 1.0).first->second;
       }
       std::vector<double*> blocks;
       for (int s : t.slots) blocks.push_back(slots[s].p.data());
@@ -93,7 +104,7 @@ struct Solver {
     so.use_nonmonotonic_steps = tier == 1;
     so.num_threads = 1;
     so.logging_type = ceres::SILENT;
-    TraceCallback cb(&result->trace, tier, outer);
+    TraceCallback cb(trace, tier, outer);
     so.callbacks.push_back(&cb);
     so.update_state_every_iteration = false;
     ceres::Solver::Summary summary;
@@ -280,6 +291,53 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         std::to_string(best_eval.tiers[tier].passed + best_eval.tiers[tier].failed) +
         (total.accepted ? "" : " (rolled back: an earlier tier got worse)"));
   }
+  // solver/search: discrete moves for the items of the lowest failing tier,
+  // each followed by a short solve of every tier; a batch of candidates is
+  // solved on threads (one ceres::Problem each) and the best by the
+  // lexicographic tier vector, ties to the lower index, is kept, so the
+  // result does not depend on the thread count.
+  int batch = std::max(1, opt.search_batch);
+  for (int round = 0; round < opt.search_rounds && !s.OutOfTime(); ++round) {
+    auto moves = ProposeMoves(best, room, set, best_eval, &rng, batch);
+    if (moves.empty()) break;
+    std::vector<Scene> trials(moves.size());
+    std::vector<Evaluation> evals(moves.size());
+    auto run = [&](size_t k) {
+      Scene t = moves[k].scene;
+      Solver::Multipliers local = s.rho;
+      std::vector<IterationRecord> trace;
+      for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, 6, outer, 80, &local, &trace);
+      evals[k] = Evaluate(t, room, set);
+      trials[k] = std::move(t);
+    };
+    int threads = std::max(1, std::min<int>(opt.threads, int(moves.size())));
+    if (threads == 1) {
+      for (size_t k = 0; k < moves.size(); ++k) run(k);
+    } else {
+      std::vector<std::thread> pool;
+      for (int w = 0; w < threads; ++w)
+        pool.emplace_back([&, w] {
+          for (size_t k = w; k < moves.size(); k += threads) run(k);
+        });
+      for (auto& th : pool) th.join();
+    }
+    int pick = -1;
+    TierScore pick_score = best_score;
+    for (size_t k = 0; k < moves.size(); ++k) {
+      TierScore sc = TierScore::Of(evals[k]);
+      if (sc.BetterThan(pick_score)) { pick = int(k); pick_score = sc; }
+    }
+    result.search_trials += int(moves.size());
+    if (pick >= 0) {
+      best = trials[pick];
+      best_eval = evals[pick];
+      best_score = pick_score;
+      result.search_accepted++;
+      log("search: " + moves[pick].description + " accepted; numeric passes " + std::to_string(best_eval.numeric_passed()) +
+          "/" + std::to_string(best_eval.numeric_total()));
+    }
+  }
+
   // Whole-degree facings, then a final T1 polish if rounding broke anything.
   Scene rounded = best;
   s.Finalize(&rounded);

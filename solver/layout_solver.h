@@ -22,6 +22,9 @@ struct SolveOptions {
   int restarts = 12;         // jittered restarts for T1
   int outer_iterations = 4;  // re-plans per tier
   bool verbose = false;      // progress on stderr
+  int threads = 1;           // search candidates solved in parallel
+  int search_rounds = 8;     // rounds of discrete moves
+  int search_batch = 4;      // candidate moves per round
 };
 
 struct IterationRecord {
@@ -45,6 +48,7 @@ struct SolveResult {
   std::vector<IterationRecord> trace;
   double time_s = 0;
   int restarts_used = 0;
+  int search_trials = 0, search_accepted = 0;
   bool timed_out = false;
 };
 

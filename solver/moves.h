@@ -1,0 +1,25 @@
+#pragma once
+// solver/search's neighbourhood: discrete changes Ceres cannot make by
+// itself (it is local), proposed for the items that break the lowest failing
+// tier: another wall for items that stand against one, quarter turns,
+// swapping two items of similar size, a jump to a random free spot.
+#include <random>
+#include <string>
+#include <vector>
+
+#include "checks/evaluate.h"
+#include "dsl/constraints.h"
+#include "dsl/room.h"
+#include "dsl/scene.h"
+
+namespace f2s {
+
+struct Move {
+  std::string description;
+  Scene scene;
+};
+
+std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
+                               const Evaluation& eval, std::mt19937* rng, int max_moves);
+
+}  // namespace f2s
