@@ -203,6 +203,22 @@ Json ConstraintFileSchema() {
   return root;
 }
 
+namespace {
+
+// One array element on one line, its "name" or "id" first (nlohmann sorts
+// object keys, which buries the name at the end).
+std::string ElementLine(const Json& e) {
+  if (!e.is_object()) return e.dump();
+  const char* first = e.contains("name") ? "name" : e.contains("id") ? "id" : nullptr;
+  if (!first) return e.dump();
+  std::string out = "{" + Json(first).dump() + ":" + e[first].dump();
+  for (auto it = e.begin(); it != e.end(); ++it)
+    if (it.key() != first) out += "," + Json(it.key()).dump() + ":" + it.value().dump();
+  return out + "}";
+}
+
+}  // namespace
+
 std::string PromptJson(const Json& j) {
   if (!j.is_object()) return j.dump();
   std::string out = "{\n";
@@ -212,7 +228,7 @@ std::string PromptJson(const Json& j) {
     if (it.value().is_array() && !it.value().empty() && (it.value()[0].is_object() || it.value()[0].is_array())) {
       out += "[\n";
       for (size_t k = 0; k < it.value().size(); ++k)
-        out += "  " + it.value()[k].dump() + (k + 1 < it.value().size() ? ",\n" : "\n");
+        out += "  " + ElementLine(it.value()[k]) + (k + 1 < it.value().size() ? ",\n" : "\n");
       out += " ]";
     } else {
       out += it.value().dump();

@@ -44,6 +44,12 @@ std::string Join(const std::vector<std::string>& v, const std::string& sep) {
 
 double R(double v) { return RoundForOutput(v); }
 
+// Bearings are written as integers when they are whole, as the paper does.
+Json Bearing(double f) {
+  double r = std::round(f);
+  return std::fabs(f - r) < 1e-9 ? Json(int(r) % 360) : Json(R(f));
+}
+
 std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot read file");
@@ -238,7 +244,7 @@ Json BuildShell(const ShellParams& p) {
                        (side == 'e' && std::fabs(a.x() - hw) < 1e-9) || (side == 'w' && std::fabs(a.x() + hw) < 1e-9);
     Json j = {{"location", {R(c.x()), R(0.5 * H), R(c.y())}},
               {"dimensions", {R((b2 - a2).norm()), R(H), R(t)}},
-              {"facing", facing},
+              {"facing", Bearing(facing)},
               {"color", kWallColor},
               {"holes", Json::array()}};
     walls.push_back({j, side, outer});
@@ -409,7 +415,7 @@ std::vector<std::string> PlaceOpenings(const Json& shell, const std::vector<Open
                   {"type", o.type},
                   {"location", {R(c.x()), R(bottom + 0.5 * height), R(c.y())}},
                   {"dimensions", {R(width), R(height), 0.05}},
-                  {"facing", w->facing},
+                  {"facing", Bearing(w->facing)},
                   {"color", o.type == "window" ? "#A7C7E7" : "#8B6F4E"}};
     if (o.type == "door") {
       entry["swing"] = o.swing.empty() ? "in" : o.swing;
@@ -443,7 +449,7 @@ std::vector<std::string> PlaceOpenings(const Json& shell, const std::vector<Open
                   {"type", f.type},
                   {"location", {R(c.x()), R(f.bottom_m + 0.5 * f.height_m), R(c.y())}},
                   {"dimensions", {R(f.width_m), R(f.height_m), depth}},
-                  {"facing", w->facing},
+                  {"facing", Bearing(w->facing)},
                   {"color", "#DDDDDD"}});
   }
   if (!errors.empty()) return errors;
