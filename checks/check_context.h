@@ -19,6 +19,7 @@ struct CheckContext {
   const ConstraintSet& set;
   const Mode& mode;
   const ModeLayout& layout;
+  bool want_paths = true;  // shortest paths for reports and surrogates; pass/fail never needs them
 
   CheckContext(const Scene& s, const RoomModel& r, const ConstraintSet& c, const Mode& m, const ModeLayout& l)
       : scene(s), room(r), set(c), mode(m), layout(l) {}

@@ -32,7 +32,7 @@ CheckResult CheckPathClearance(const Constraint& c, const CheckContext& ctx) {
     r.detail = "a path end resolves to nothing";
     return r;
   }
-  ClearanceReport rep = ctx.Clearance().Analyze(s, t, w, true);
+  ClearanceReport rep = ctx.Clearance().Analyze(s, t, w, ctx.want_paths);
   double measured = rep.connected ? std::max(rep.max_width, w) : std::min(rep.max_width, w - 1e-3);
   FinishAtLeast(&r, measured, w, 0.0);
   r.status = rep.connected ? CheckStatus::kPass : CheckStatus::kFail;

@@ -33,6 +33,7 @@ Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintS
     if (!options.only_mode.empty() && mode.id != options.only_mode) continue;
     ModeLayout layout = BuildModeLayout(scene, mode);
     CheckContext ctx(scene, room, set, mode, layout);
+    ctx.want_paths = options.want_paths;
     for (const auto& c : set.constraints) {
       if (!c.InMode(mode.id)) continue;
       CheckFn fn = FindCheck(c.kind);

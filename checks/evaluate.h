@@ -30,6 +30,7 @@ struct Evaluation {
 
 struct EvaluateOptions {
   std::string only_mode;  // empty: every mode
+  bool want_paths = true; // compute the shortest path of each path constraint
 };
 
 Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintSet& set,

@@ -173,6 +173,7 @@ std::vector<Vec2> ClearanceSolver::FreeRepresentatives(const PathEnd& e, double 
       if (!floor_.Contains(a + m * d)) blocked.emplace_back(cuts[k], cuts[k + 1]);
     }
     for (const auto& s : sites_) {
+      if (PointSegmentDistance(s.center, a, b) > s.radius + r) continue;  // cannot reach the segment
       // Distance to a convex site is convex along the segment.
       auto f = [&](double t) { return SiteDistance(a + t * d, s); };
       double lo = 0, hi = 1;

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -133,7 +134,9 @@ struct Solver {
   mutable double check_s = 0;
   Evaluation Eval(const Scene& s) const {
     auto t0 = Clock::now();
-    Evaluation e = Evaluate(s, room, set);
+    EvaluateOptions eo;
+    eo.want_paths = false;
+    Evaluation e = Evaluate(s, room, set, eo);
     check_s += Seconds(t0);
     return e;
   }
@@ -235,6 +238,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     total.tier = tier;
     for (int outer = 0; outer < opt.outer_iterations && !s.OutOfTime(); ++outer) {
       TierRecord rec = s.SolveOnce(&cur, tier, outer, tier == 1 ? 200 : 100);
+      // Soft terms may have bent T1 by millimetres: restore it with a T1-only
+      // solve anchored at the new layout (it moves items as little as it can).
+      if (tier > 1) s.SolveOnce(&cur, 1, outer, 100);
       if (outer == 0) total.cost_before = rec.cost_before;
       total.cost_after = rec.cost_after;
       total.iterations += rec.iterations;
@@ -242,10 +248,23 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       total.time_s += rec.time_s;
       total.build_s += rec.build_s;
       total.terms = rec.terms;
+      TierScore before_outer = TierScore::Of(cur_eval);
       cur_eval = s.Eval(cur);
+      if (opt.verbose) {
+        std::string f;
+        for (int t = 1; t <= tier; ++t) f += " T" + std::to_string(t) + " fails " + std::to_string(cur_eval.tiers[t].failed);
+        log("  tier " + std::to_string(tier) + " pass " + std::to_string(outer) + ":" + f);
+        if (getenv("F2S_DEBUG_SOLVE"))
+          for (size_t k = 0; k < cur_eval.results.size() && k < best_eval.results.size(); ++k)
+            if (cur_eval.results[k].fail() != best_eval.results[k].fail())
+              log("    " + std::string(cur_eval.results[k].fail() ? "now fails: " : "now passes: ") + cur_eval.results[k].id + " (" +
+                  cur_eval.results[k].mode + ") " + cur_eval.results[k].detail);
+      }
       bool done = true;
       for (int t = 1; t <= tier; ++t) done = done && cur_eval.tiers[t].failed == 0;
       if (done) break;
+      // Re-planning stopped paying: leave the rest to the search.
+      if (outer > 0 && !TierScore::Of(cur_eval).BetterThan(before_outer, tier)) break;
       s.UpdateMultipliers(cur_eval, tier + 1);
     }
     // T1 that is still broken: jittered restarts of its offenders.
@@ -307,7 +326,10 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       Solver::Multipliers local = s.rho;
       std::vector<IterationRecord> trace;
       for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, 6, outer, 80, &local, &trace);
-      evals[k] = Evaluate(t, room, set);
+      s.SolveWith(&t, 1, 2, 100, &local, &trace);
+      EvaluateOptions eo;
+      eo.want_paths = false;
+      evals[k] = Evaluate(t, room, set, eo);
       trials[k] = std::move(t);
     };
     int threads = std::max(1, std::min<int>(opt.threads, int(moves.size())));
@@ -357,7 +379,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   }
   result.timed_out = s.OutOfTime();
   result.scene = best;
-  result.after = best_eval;
+  result.after = Evaluate(best, room, set);  // with paths, for the report
   result.time_s = Seconds(s.start);
   return result;
 }

@@ -240,30 +240,31 @@ struct Builder {
 
   void Path() {
     double w = con->Num("min_width_m");
-    CheckResult r = CheckPathClearance(*con, *ctx);
+    PathEnd s, t;
+    for (const auto& sel : con->Sel("from")) { auto e = SelectorPathEnd(sel, *ctx, w); s.segments.insert(s.segments.end(), e.segments.begin(), e.segments.end()); }
+    for (const auto& sel : con->Sel("to")) { auto e = SelectorPathEnd(sel, *ctx, w); t.segments.insert(t.segments.end(), e.segments.begin(), e.segments.end()); }
+    if (s.segments.empty() || t.segments.empty()) return;
+    // The exact planner's path at the required width; while there is none,
+    // the widest passage there is (or the straight line between the ends),
+    // and items are pushed off it.
+    const ClearanceSolver& cs = ctx->Clearance();
     std::vector<Vec2> path;
-    if (r.data.contains("path"))
-      for (const auto& p : r.data["path"]) path.emplace_back(p[0].get<double>(), p[1].get<double>());
+    if (cs.Connected(s, t, w)) {
+      path = cs.ShortestPath(s, t, w);
+    } else {
+      double mw = cs.MaxWidth(s, t, w, 0.01);
+      if (mw > 0.05) path = cs.ShortestPath(s, t, 0.9 * mw);
+    }
     if (path.empty()) {
-      // No passage at this width yet: follow the widest passage there is,
-      // or the straight line between the ends, and push items off it.
-      PathEnd s, t;
-      for (const auto& sel : con->Sel("from")) { auto e = SelectorPathEnd(sel, *ctx, w); s.segments.insert(s.segments.end(), e.segments.begin(), e.segments.end()); }
-      for (const auto& sel : con->Sel("to")) { auto e = SelectorPathEnd(sel, *ctx, w); t.segments.insert(t.segments.end(), e.segments.begin(), e.segments.end()); }
-      if (s.segments.empty() || t.segments.empty()) return;
-      double mw = r.data.value("max_width_m", 0.0);
-      if (mw > 0.05) path = ctx->Clearance().ShortestPath(s, t, 0.9 * mw);
-      if (path.empty()) {
-        Vec2 a = 0.5 * (s.segments[0].first + s.segments[0].second);
-        Vec2 b = 0.5 * (t.segments[0].first + t.segments[0].second);
-        double best = 1e18;
-        for (const auto& sa : s.segments)
-          for (const auto& tb : t.segments) {
-            Vec2 pa = 0.5 * (sa.first + sa.second), pb = 0.5 * (tb.first + tb.second);
-            if ((pa - pb).norm() < best) { best = (pa - pb).norm(); a = pa; b = pb; }
-          }
-        path = {a, b};
-      }
+      Vec2 a = 0.5 * (s.segments[0].first + s.segments[0].second);
+      Vec2 b = 0.5 * (t.segments[0].first + t.segments[0].second);
+      double best = 1e18;
+      for (const auto& sa : s.segments)
+        for (const auto& tb : t.segments) {
+          Vec2 pa = 0.5 * (sa.first + sa.second), pb = 0.5 * (tb.first + tb.second);
+          if ((pa - pb).norm() < best) { best = (pa - pb).norm(); a = pa; b = pb; }
+        }
+      path = {a, b};
     }
     // Waypoints every 0.2 m, each kept w/2 (+5 mm) clear of every obstacle.
     std::vector<Vec2> pts;
@@ -274,7 +275,9 @@ struct Builder {
     if (!path.empty()) pts.push_back(path.back());
     for (const auto& q : pts)
       for (int i : Obstacles())
-        if (Near(q, 0.5 * w, i)) Add(PointClearanceCost::Create(Shape(i), q, 0.5 * w + 0.005), {Slot(i)});
+        // Weighted by the waypoint spacing, so a path's pull is an integral
+        // along it and does not grow with the number of waypoints.
+        if (Near(q, 0.5 * w, i)) Add(PointClearanceCost::Create(Shape(i), q, 0.5 * w + 0.005), {Slot(i)}, 0.2);
   }
 
   void ClearanceZone() {
@@ -303,7 +306,7 @@ struct Builder {
       double bd = 1e18;
       for (int b : bs)
         if (b != a && (Center(a) - Center(b)).norm() < bd) { bd = (Center(a) - Center(b)).norm(); best = b; }
-      if (best >= 0) Add(GapRangeCost::Create(Shape(a), Shape(best), con->Num("min_m"), con->Num("max_m")), {Slot(a), Slot(best)});
+      if (best >= 0) WithinGap(a, best, con->Num("min_m"), con->Num("max_m"));
     }
   }
   void Facing() {
@@ -330,19 +333,29 @@ struct Builder {
       for (int b : TargetItems(*con, "b", *ctx, ""))
         if (a != b) Add(RelativeYawCost::Create(Shape(a).dyaw, Shape(b).dyaw, r), {Slot(a), Slot(b)});
   }
+  // Edge distance of a and b in [lo, hi]. The separating-axis gap is a lower
+  // bound of the true gap (right for `lo`); for `hi` the bound is the centre
+  // distance less both inscribed radii, an upper bound of the true gap.
+  void WithinGap(int a, int b, double lo, double hi) {
+    BoxShape sa = Shape(a), sb = Shape(b);
+    if (lo > 0) Add(GapRangeCost::Create(sa, sb, lo + 0.01, 1e9), {Slot(a), Slot(b)});
+    double ri = std::min(sa.hw, sa.hd) + std::min(sb.hw, sb.hd);
+    Add(CenterRangeCost::Create(sa, sb, 0.0, std::max(0.0, hi - 0.01) + ri), {Slot(a), Slot(b)});
+  }
+
   void ClusterTerm() {
     const f2s::Cluster* cl = set.FindCluster(con->Str("cluster"));
     if (!cl) return;
     int anchor = scene.ItemIndex(cl->anchor);
     for (int i : ClusterItems(*cl, scene))
-      if (i != anchor) Add(GapRangeCost::Create(Shape(i), Shape(anchor), 0.0, con->Num("radius_m")), {Slot(i), Slot(anchor)});
+      if (i != anchor) WithinGap(i, anchor, 0.0, con->Num("radius_m"));
   }
   void Viewing() {
     auto viewers = TargetItems(*con, "viewer", *ctx, "");
     if (viewers.empty()) return;
     int v = viewers[0];
     for (int s : TargetItems(*con, "screen", *ctx, "")) {
-      Add(CenterRangeCost::Create(Shape(s), Shape(v), con->Num("min_m"), con->Num("max_m")), {Slot(s), Slot(v)});
+      Add(CenterRangeCost::Create(Shape(s), Shape(v), con->Num("min_m") + 0.02, std::max(con->Num("min_m") + 0.02, con->Num("max_m") - 0.02)), {Slot(s), Slot(v)});
       Add(FacingItemCost::Create(Shape(s), Shape(v), 0.7 * con->Num("angle_deg"), false), {Slot(s), Slot(v)});
     }
   }
