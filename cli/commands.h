@@ -14,6 +14,7 @@ void RegisterValidate(CLI::App& app, int* exit_code);
 void RegisterCheck(CLI::App& app, int* exit_code);
 void RegisterSolve(CLI::App& app, int* exit_code);
 void RegisterParse(CLI::App& app, int* exit_code);
+void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterRoom(CLI::App& app, int* exit_code);
 
 }  // namespace f2s::cli

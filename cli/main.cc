@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   RegisterCheck(app, &exit_code);
   RegisterSolve(app, &exit_code);
   RegisterParse(app, &exit_code);
+  RegisterRender(app, &exit_code);
   RegisterRoom(app, &exit_code);
   try {
     app.parse(argc, argv);

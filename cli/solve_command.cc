@@ -8,6 +8,7 @@
 #include "cli/report_table.h"
 #include "cli/scene_inputs.h"
 #include "dsl/scene_io.h"
+#include "render/html_report.h"
 #include "solver/layout_solver.h"
 
 namespace f2s::cli {
@@ -51,7 +52,7 @@ Json SolveReport(const SolveResult& r, const std::string& scene, const std::stri
 void RegisterSolve(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand("solve", "Optimize a layout tier by tier (Ceres) and verify it with exact checks");
   struct Opts {
-    std::string scene, constraints, out, report, trace;
+    std::string scene, constraints, out, report, trace, html;
     unsigned seed = 1;
     int threads = 1;
     double time_limit = 30;
@@ -66,6 +67,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--threads", o->threads, "worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--time-limit", o->time_limit, "seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--trace", o->trace, "per-iteration convergence trace (CSV)");
+  cmd->add_option("--html", o->html, "self-contained HTML report: plans before/after, constraints by tier, convergence");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
   cmd->callback([=]() {
     Inputs in = LoadInputs(o->scene, o->constraints);
@@ -79,6 +81,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     WriteScene(r.scene, o->out);
     if (!o->report.empty()) WriteFileAtomically(o->report, SolveReport(r, o->scene, o->constraints).dump(1) + "\n");
     if (!o->trace.empty()) WriteFileAtomically(o->trace, TraceCsv(r));
+    if (!o->html.empty()) render::WriteSolveReportHtml(o->html, in.scene, in.room, *in.constraints, r, {"", o->scene, o->constraints});
     if (!o->quiet) {
       PrintEvaluation(r.after, std::cerr, true);
       std::cerr << "before ";
