@@ -3,6 +3,7 @@
 // (llm/room.h), with the paper's human-verification pause:
 //   f2s room room.md -o scene.json --pause          writes scene.shell.json and scene.structure.json, stops
 //   f2s room room.md -o scene.json --resume scene.structure.json   after review: the furniture draft
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -41,7 +42,12 @@ void RegisterRoom(CLI::App& app, int* exit_code) {
     if (!in) throw InputError(a->description, "", "cannot read the room description");
     std::stringstream ss;
     ss << in.rdbuf();
-    if (!a->constraints.empty()) (void)LoadConstraints(a->constraints);  // fail before paying for calls
+    // Fail before paying for calls.
+    std::error_code ec;
+    std::filesystem::path dir = std::filesystem::path(a->output).parent_path();
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+      throw InputError(a->output, "", "the output directory does not exist");
+    if (!a->constraints.empty()) (void)LoadConstraints(a->constraints);
 
     llm::LlmConfig config = llm::ApplyOverrides(llm::ConfigFromEnvironment(), a->llm);
     if (!config.Configured()) throw llm::LlmError("f2s room needs an LLM: " + config.Problem());
