@@ -68,6 +68,24 @@ TEST(RoomShape, PaperCues) {
   EXPECT_EQ(ClassifyRoomShape(ReadText(ExampleDir() + "/brief.md")).shape, RoomShape::kRectangle);
 }
 
+// Every bundled example: the cue classifier names the shape its scene has,
+// and the opening rules accept its hand-made structure.
+TEST(RoomShape, AgreesWithEveryExample) {
+  int n = 0;
+  for (const auto& d : std::filesystem::directory_iterator(SourceDir() + "/examples")) {
+    std::string dir = d.path().string();
+    if (!std::filesystem::exists(dir + "/scene.json") || !std::filesystem::exists(dir + "/brief.md")) continue;
+    Scene scene = LoadScene(dir + "/scene.json");
+    std::string shape = BuildRoom(scene, dir).shape;
+    ShapeCue cue = ClassifyRoomShape(ReadText(dir + "/brief.md"));
+    EXPECT_EQ(ToString(cue.shape), shape) << dir << " (cue \"" << cue.cue << "\")";
+    auto errors = ValidateOpeningGeometry(scene, dir);
+    EXPECT_TRUE(errors.empty()) << errors.front();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+}
+
 TEST(RoomShell, RectangleMatchesTheSpareRoom) {
   json shell = BuildShell(SpareShell());
   json ex = ReadJsonFile(ExampleDir() + "/scene.json");
