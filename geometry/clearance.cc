@@ -208,16 +208,27 @@ std::vector<Vec2> ClearanceSolver::FreeRepresentatives(const PathEnd& e, double 
 }
 
 bool ClearanceSolver::Separated(const Vec2& s_in, const Vec2& t_in, double width, int* ci, int* cj) const {
-  // A fixed, irrational nudge keeps the crossing count away from degeneracies.
-  const Vec2 nudge(0.7548776662466927e-7, 0.5698402909980532e-7);
-  Vec2 s = s_in + nudge, t = t_in - nudge;
+  // Fixed, irrational nudges keep the crossing count away from degeneracies.
+  // They differ at the two ends: opposite nudges (s + n, t - n) keep the
+  // segment's midpoint, so a symmetric scene (a wall-to-wall partition
+  // centred between the ends) put a site's rep exactly on the segment, no
+  // crossing was proper, and the partition read as passable.
+  const Vec2 nudge_s(0.7548776662466927e-7, 0.5698402909980532e-7);
+  const Vec2 nudge_t(-0.3183098861837907e-7, 0.6180339887498949e-7);
+  Vec2 s = s_in + nudge_s, t = t_in + nudge_t;
   size_t n = sites_.size();
   struct E { double g; int i, j; };
   std::vector<E> edges;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if (gaps_[i][j].distance < width - 1e-9) edges.push_back({gaps_[i][j].distance, int(i), int(j)});
-  std::sort(edges.begin(), edges.end(), [](const E& a, const E& b) { return a.g < b.g; });
+  // Equal gaps: wall-wall edges first (the floor's corners all have gap 0),
+  // so the edge that closes a separating cycle, reported as the bottleneck,
+  // names the obstacle (a partition touching two walls), not a corner.
+  auto walls_only = [&](const E& e) { return sites_[e.i].id == -1 && sites_[e.j].id == -1; };
+  std::sort(edges.begin(), edges.end(), [&](const E& a, const E& b) {
+    return a.g < b.g || (a.g == b.g && walls_only(a) && !walls_only(b));
+  });
   ParityUnionFind uf(n);
   for (const auto& e : edges) {
     const Gap& g = gaps_[e.i][e.j];

@@ -25,3 +25,6 @@ target_compile_definitions(test_llm_judge PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT
 f2s_test(llm room SOURCES llm/room_test.cc DEPS f2s_llm)
 target_compile_definitions(test_llm_room PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 f2s_test(dsl format_doc SOURCES dsl/format_doc_test.cc DEPS f2s_dsl)
+# checks/ (issue 3, Exact checks)
+f2s_test(checks path_clearance SOURCES checks/path_clearance_test.cc DEPS f2s_checks)
+f2s_test(checks spatial SOURCES checks/spatial_test.cc DEPS f2s_checks)
