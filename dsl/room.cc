@@ -354,13 +354,19 @@ void ValidateItemsAgainstRoom(const Scene& scene, const RoomModel& room, const s
     const Item& it = scene.furniture[i];
     auto check_fit = [&](const Eigen::Vector3d& dims, const std::string& ptr, const std::string& what) {
       double a = std::max(dims.x(), dims.z()), b = std::min(dims.x(), dims.z());
-      if (a * b > room.floor.Area() + 1e-9 || b > small + 1e-9 || a > std::hypot(W, D))
+      // Carver (1956): a p x q rectangle (p >= q) fits an A x B one (A >= B)
+      // iff p <= A and q <= B, or p > A, q <= B and
+      // ((A + B) / (p + q))^2 + ((A - B) / (p - q))^2 >= 2 (tilted).
+      // The floor's bounding box is necessary room, the floor area too.
+      bool fits_box = (a <= big + 1e-9 && b <= small + 1e-9) ||
+                      (a > big && b <= small + 1e-9 && a - b > 1e-12 &&
+                       std::pow((big + small) / (a + b), 2) + std::pow((big - small) / (a - b), 2) >= 2.0);
+      if (a * b > room.floor.Area() + 1e-9 || !fits_box)
         throw InputError(file, ptr,
                          what + " footprint " + std::to_string(dims.x()).substr(0, 5) + " x " +
                              std::to_string(dims.z()).substr(0, 5) + " m cannot fit the room (floor " +
                              std::to_string(W).substr(0, 5) + " x " + std::to_string(D).substr(0, 5) + " m, " +
                              std::to_string(room.floor.Area()).substr(0, 6) + " m2)");
-      (void)big;
     };
     if (it.placement.kind != PlacementKind::kWall) check_fit(it.dimensions, ItemPtr(int(i)) + "/dimensions", "item \"" + it.name + "\":");
     for (const auto& [state, st] : it.states)

@@ -101,6 +101,8 @@ struct Solver {
     so.minimizer_type = ceres::TRUST_REGION;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     so.max_num_iterations = max_iterations;
+    // The time limit holds inside Ceres too, not only between solves.
+    so.max_solver_time_in_seconds = std::max(0.05, opt.time_limit_s - Seconds(start));
     so.function_tolerance = 1e-5;
     so.use_nonmonotonic_steps = tier == 1;
     so.num_threads = 1;
@@ -110,11 +112,17 @@ struct Solver {
     so.update_state_every_iteration = false;
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
+    bool nonfinite = summary.termination_type == ceres::FAILURE && summary.message.find("finite") != std::string::npos;
+    // Ceres rejects steps with non-finite costs, but never write a NaN pose:
+    // a solve that produced one is discarded whole.
+    for (const auto& sl : slots)
+      for (double v : sl.p) nonfinite = nonfinite || !std::isfinite(v);
+    if (nonfinite) poses.ReadFrom(*scene);
     poses.WriteBack(scene);
     // Zone rectangles found by the solver are recorded in the scene.
     Json zones = Json::array();
     for (const auto& s : slots)
-      if (s.item < 0)
+      if (s.item < 0 && std::isfinite(s.p[0]) && std::isfinite(s.p[1]) && std::isfinite(s.p[2]))
         zones.push_back({{"id", s.zone.substr(0, s.zone.find('#'))}, {"mode", s.mode},
                          {"center", {s.p[0], s.p[1]}}, {"size_m", {2 * s.zone_shape.hw, 2 * s.zone_shape.hd}},
                          {"facing", YawToFacing(s.p[2])}});
@@ -236,6 +244,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     Evaluation cur_eval = best_eval;
     TierRecord total;
     total.tier = tier;
+    int stalled = 0;
     for (int outer = 0; outer < opt.outer_iterations && !s.OutOfTime(); ++outer) {
       TierRecord rec = s.SolveOnce(&cur, tier, outer, tier == 1 ? 200 : 100);
       // Soft terms may have bent T1 by millimetres: restore it with a T1-only
@@ -263,8 +272,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       bool done = true;
       for (int t = 1; t <= tier; ++t) done = done && cur_eval.tiers[t].failed == 0;
       if (done) break;
-      // Re-planning stopped paying: leave the rest to the search.
-      if (outer > 0 && !TierScore::Of(cur_eval).BetterThan(before_outer, tier)) break;
+      // Re-planning stopped paying twice in a row: leave the rest to the search.
+      stalled = TierScore::Of(cur_eval).BetterThan(before_outer, tier) ? 0 : stalled + 1;
+      if (stalled >= 2) break;
       s.UpdateMultipliers(cur_eval, tier + 1);
     }
     // T1 that is still broken: jittered restarts of its offenders.
@@ -316,7 +326,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // lexicographic tier vector, ties to the lower index, is kept, so the
   // result does not depend on the thread count.
   int batch = std::max(1, opt.search_batch);
-  for (int round = 0; round < opt.search_rounds && !s.OutOfTime(); ++round) {
+  // Rounds continue while they pay: up to search_rounds without an accepted
+  // move in a row, and never past half the time that is left.
+  double search_deadline = Seconds(s.start) + 0.5 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
+                                Seconds(s.start) < search_deadline;
+       ++round) {
     auto moves = ProposeMoves(best, room, set, best_eval, &rng, batch);
     if (moves.empty()) break;
     std::vector<Scene> trials(moves.size());
@@ -347,9 +362,15 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     TierScore pick_score = best_score;
     for (size_t k = 0; k < moves.size(); ++k) {
       TierScore sc = TierScore::Of(evals[k]);
+      if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
+        std::string f;
+        for (int t = 1; t <= 6; ++t) f += " " + std::to_string(sc.failures[t]);
+        log("  candidate " + moves[k].description + ": failures per tier" + f);
+      }
       if (sc.BetterThan(pick_score)) { pick = int(k); pick_score = sc; }
     }
     result.search_trials += int(moves.size());
+    idle = pick >= 0 ? 0 : idle + 1;
     if (pick >= 0) {
       best = trials[pick];
       best_eval = evals[pick];

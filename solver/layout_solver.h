@@ -23,7 +23,7 @@ struct SolveOptions {
   int outer_iterations = 4;  // re-plans per tier
   bool verbose = false;      // progress on stderr
   int threads = 1;           // search candidates solved in parallel
-  int search_rounds = 8;     // rounds of discrete moves
+  int search_rounds = 6;     // rounds without an accepted move before the search stops
   int search_batch = 4;      // candidate moves per round
 };
 

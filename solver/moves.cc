@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "geometry/sat.h"
+
 namespace f2s {
 
 namespace {
@@ -22,6 +24,24 @@ void Shift(Item* it, double dx, double dz) {
     p.location.x() += dx;
     p.location.z() += dz;
   }
+}
+
+// Does item i fit at (p, facing) without leaving the floor or touching
+// another floor obstacle (5 cm kept)?
+bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing) {
+  const Item& it = scene.furniture[i];
+  Box b{PoseFromFacing(p.x(), p.y(), facing), 0.5 * it.dimensions.x() + 0.05, 0.5 * it.dimensions.z() + 0.05};
+  if (BoxOutsideDepth(Box{b.pose, b.half_w - 0.05, b.half_d - 0.05}, room.floor) > 0) return false;
+  for (size_t j = 0; j < scene.furniture.size(); ++j) {
+    const Item& o = scene.furniture[j];
+    if (int(j) == i || o.placement.kind == PlacementKind::kOn || o.placement.kind == PlacementKind::kCeiling ||
+        o.category == "rug")
+      continue;
+    if (std::min(it.top(), o.top()) - std::max(it.bottom(), o.bottom()) <= 0) continue;
+    Box ob{PoseFromFacing(o.location.x(), o.location.z(), o.facing), 0.5 * o.dimensions.x(), 0.5 * o.dimensions.z()};
+    if (BoxBoxPenetration(b, ob) > 0) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -73,8 +93,13 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
       const WallInfo& w = room.walls[UniformInt(rng, int(room.walls.size()))];
       double half = 0.5 * it.dimensions.x();
       if (w.length < 2 * half + 0.02) continue;
-      double u = Uniform(rng, -0.5 * w.length + half + 0.01, 0.5 * w.length - half - 0.01);
-      Vec2 c = w.inner_center + u * w.u_axis + (0.5 * it.dimensions.z() + 0.01) * w.normal;
+      // A free stretch of that wall if there is one.
+      Vec2 c;
+      for (int tries = 0; tries < 24; ++tries) {
+        double u = Uniform(rng, -0.5 * w.length + half + 0.01, 0.5 * w.length - half - 0.01);
+        c = w.inner_center + u * w.u_axis + (0.5 * it.dimensions.z() + 0.01) * w.normal;
+        if (Fits(scene, room, i, c, w.facing)) break;
+      }
       Shift(&mi, c.x() - it.location.x(), c.y() - it.location.z());
       mi.facing = w.facing;
       m.description = "move " + it.name + " to wall " + w.name;
@@ -101,14 +126,22 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
       std::swap(mi.facing, mj.facing);
       m.description = "swap " + it.name + " and " + scene.furniture[j].name;
     } else {
-      Vec2 p;
-      bool ok = false;
-      for (int tries = 0; tries < 40 && !ok; ++tries) {
+      // A free spot (any quarter turn) if one turns up, else any spot inside.
+      Vec2 p, any;
+      bool ok = false, inside = false;
+      double facing = it.facing;
+      for (int tries = 0; tries < 80 && !ok; ++tries) {
         p = Vec2(Uniform(rng, lo.x(), hi.x()), Uniform(rng, lo.y(), hi.y()));
-        ok = room.floor.Contains(p) && room.floor.BoundaryDistance(p) > 0.5 * std::min(it.dimensions.x(), it.dimensions.z());
+        if (!room.floor.Contains(p)) continue;
+        if (!inside) { any = p; inside = true; }
+        double f = NormalizeBearing(it.facing + 90.0 * UniformInt(rng, 4));
+        if (it.orientation == Orientation::kSymmetric) f = it.facing;
+        if (Fits(scene, room, i, p, f)) { ok = true; facing = f; }
       }
-      if (!ok) continue;
+      if (!ok && !inside) continue;
+      if (!ok) p = any;
       Shift(&mi, p.x() - it.location.x(), p.y() - it.location.z());
+      mi.facing = facing;
       m.description = "relocate " + it.name;
     }
     // on: children ride along with their parent.

@@ -1,0 +1,188 @@
+// The solver end to end: flawed drafts end with every T1 check passing, the
+// result is never lexicographically worse than the input, the same seed
+// gives the same scene for any thread count, infeasible inputs end cleanly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "checks/evaluate.h"
+#include "dsl/constraints_io.h"
+#include "dsl/room.h"
+#include "dsl/scene_io.h"
+#include "solver/layout_solver.h"
+#include "solver/lexicographic.h"
+
+namespace f2s {
+namespace {
+
+std::string Source(const std::string& rel) {
+  const char* dir = std::getenv("F2S_SOURCE_DIR");
+  return (dir ? std::string(dir) + "/" : std::string()) + rel;
+}
+
+// A rectangular room W x D with a door on the south wall and items given as
+// (name, x, z, w, d, facing); constraints as a JSON array.
+struct Case {
+  Scene scene;
+  RoomModel room;
+  ConstraintSet set;
+};
+
+Json Wall(const std::string& name, double x, double z, double len, double facing) {
+  return {{"name", name}, {"location", {x, 1.25, z}}, {"dimensions", {len, 2.5, 0.1}}, {"facing", facing}};
+}
+
+Case MakeCase(double W, double D, const std::vector<std::tuple<std::string, double, double, double, double, double>>& items,
+              const Json& constraints, double door_x = 0.0) {
+  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
+                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {door_x, 1.05, D / 2 + 0.05}},
+                {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
+  Json furniture = Json::array();
+  for (const auto& [name, x, z, w, d, f] : items)
+    furniture.push_back({{"name", name}, {"orientation", "directional"}, {"location", {x, 0.4, z}},
+                         {"dimensions", {w, 0.8, d}}, {"facing", f}});
+  Json scene = {{"room_structure", rs}, {"furniture", furniture}};
+  Case c;
+  c.scene = SceneFromJson(scene, "test.scene.json");
+  c.room = BuildRoom(c.scene, "test.scene.json");
+  c.set = ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "test.constraints.json");
+  BindToScene(c.set, c.scene);
+  return c;
+}
+
+Json BasicConstraints() {
+  return Json::array({
+      {{"id", "in"}, {"criterion", "S1"}, {"kind", "inside_room"}},
+      {{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"}},
+      {{"id", "swing"}, {"criterion", "S2"}, {"kind", "door_swing_clear"}},
+      {{"id", "approach"}, {"criterion", "S2"}, {"kind", "door_approach_clear"}, {"depth_m", 0.6}},
+  });
+}
+
+TEST(Solver, FlawedDraftEndsWithT1Passing) {
+  // Overlapping items, one partly outside, one in the door swing, and a
+  // path from the door to the far item that the draft blocks.
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "path"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
+                  {"to", "desk"}, {"min_width_m", 0.914}});
+  Case c = MakeCase(4.0, 3.5,
+                    {{"desk", -1.0, -1.3, 1.4, 0.7, 180},
+                     {"bed", -0.9, -0.9, 1.6, 2.0, 90},
+                     {"cabinet", 2.0, 0.2, 0.8, 0.5, 270},
+                     {"chair", 0.1, 1.3, 0.6, 0.6, 0}},
+                    cons);
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_FALSE(before.t1_all_pass());
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  opt.verbose = std::getenv("F2S_TEST_VERBOSE") != nullptr;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  if (opt.verbose) std::cerr << SceneToJson(r.scene)["furniture"].dump() << "\n";
+  Evaluation again = Evaluate(r.scene, c.room, c.set);
+  EXPECT_TRUE(again.t1_all_pass()) << "the report and a fresh check agree";
+  for (const auto& res : again.results)
+    if (res.id == "path") EXPECT_TRUE(res.pass()) << res.detail;
+  for (const auto& it : r.scene.furniture) {
+    EXPECT_TRUE(std::isfinite(it.location.x()) && std::isfinite(it.location.z()));
+    EXPECT_EQ(it.facing, std::round(it.facing)) << "facings are written as whole degrees";
+  }
+}
+
+TEST(Solver, SpareRoomT1PassesInEveryMode) {
+  Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
+  RoomModel room = BuildRoom(scene, "scene");
+  ConstraintSet set = LoadConstraints(Source("examples/spare_room/constraints.json"));
+  BindToScene(set, scene);
+  SolveOptions opt;
+  opt.time_limit_s = 30;
+  SolveResult r = SolveLayout(scene, room, set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_GT(r.after.numeric_passed(), r.before.numeric_passed());
+}
+
+TEST(Solver, NeverLexicographicallyWorseOnRandomInstances) {
+  std::mt19937 rng(7);
+  for (int instance = 0; instance < 12; ++instance) {
+    auto u = [&](double lo, double hi) { return lo + (hi - lo) * (double(rng()) / 4294967296.0); };
+    double W = u(3.0, 5.0), D = u(3.0, 4.5);
+    std::vector<std::tuple<std::string, double, double, double, double, double>> items;
+    int n = 3 + int(rng() % 4);
+    for (int k = 0; k < n; ++k)
+      items.emplace_back("item" + std::to_string(k), u(-W / 2, W / 2), u(-D / 2, D / 2), u(0.4, 1.4), u(0.4, 1.0),
+                         90.0 * (rng() % 4));
+    Json cons = BasicConstraints();
+    cons.push_back({{"id", "path"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
+                    {"to", "item0"}, {"min_width_m", 0.8}});
+    cons.push_back({{"id", "front"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "item1"},
+                    {"side", "front"}, {"depth_m", 0.5}});
+    cons.push_back({{"id", "near"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "item2"}, {"b", "item0"},
+                    {"max_m", 1.0}});
+    Case c = MakeCase(W, D, items, cons, u(-W / 2 + 0.6, W / 2 - 0.6));
+    SolveOptions opt;
+    opt.seed = unsigned(instance + 1);
+    opt.time_limit_s = 10;
+    opt.search_rounds = 2;
+    SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+    TierScore before = TierScore::Of(r.before), after = TierScore::Of(r.after);
+    EXPECT_FALSE(before.BetterThan(after)) << "instance " << instance;
+    // Stage by stage: solving a later tier never makes an earlier one worse.
+    for (size_t k = 1; k < r.tiers.size(); ++k) {
+      const auto& prev = r.tiers[k - 1].failures_after;
+      const auto& cur = r.tiers[k].failures_after;
+      for (int t = 1; t <= r.tiers[k - 1].tier; ++t) {
+        if (cur[t] != prev[t]) {
+          EXPECT_LT(cur[t], prev[t]) << "instance " << instance << " stage " << r.tiers[k].tier << " tier " << t;
+          break;
+        }
+      }
+    }
+  }
+}
+
+TEST(Solver, SameSeedSameSceneWhateverTheThreadCount) {
+  Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
+  RoomModel room = BuildRoom(scene, "scene");
+  ConstraintSet set = LoadConstraints(Source("examples/spare_room/constraints.json"));
+  BindToScene(set, scene);
+  SolveOptions opt;
+  opt.seed = 3;
+  opt.time_limit_s = 1e6;  // a time limit would make the result depend on speed
+  opt.search_rounds = 3;
+  opt.threads = 1;
+  SolveResult a = SolveLayout(scene, room, set, opt);
+  opt.threads = 3;
+  SolveResult b = SolveLayout(scene, room, set, opt);
+  EXPECT_EQ(SceneToJson(a.scene).dump(), SceneToJson(b.scene).dump());
+}
+
+TEST(Solver, OvercrowdedRoomEndsWithAClearReport) {
+  // Three 1.5 m squares cannot all fit in a 2.2 x 2.2 m room.
+  Case c = MakeCase(2.2, 2.2, {{"a", 0, 0, 1.5, 1.5, 0}, {"b", 0.2, 0.1, 1.5, 1.5, 0}, {"c", -0.1, 0.2, 1.5, 1.5, 0}},
+                    BasicConstraints());
+  SolveOptions opt;
+  opt.time_limit_s = 5;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_FALSE(r.after.t1_all_pass());
+  EXPECT_LT(r.time_s, 15.0);
+  bool reported = false;
+  for (const auto& res : r.after.results) reported = reported || (res.id == "overlap" && res.fail() && !res.offenders.empty());
+  EXPECT_TRUE(reported);
+  for (const auto& it : r.scene.furniture) EXPECT_TRUE(std::isfinite(it.location.x()) && std::isfinite(it.location.z()));
+}
+
+TEST(Solver, ItemLargerThanTheRoomIsRejectedWithItsPointer) {
+  try {
+    MakeCase(2.0, 2.0, {{"bed", 0, 0, 2.5, 1.6, 0}}, BasicConstraints());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/furniture/0/dimensions");
+    EXPECT_NE(std::string(e.what()).find("cannot fit the room"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace f2s
