@@ -12,6 +12,8 @@ namespace f2s {
 
 namespace {
 
+constexpr double kNeighbourReach = 2.5;  // metres
+
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 bool ProperCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
@@ -387,7 +389,12 @@ std::vector<Vec2> ClearanceSolver::ShortestPath(const PathEnd& s, const PathEnd&
       if (kind[u] == 2) { reached = int(u); break; }
       for (size_t v = 0; v < n; ++v) {
         if (closed[v] || kind[v] == 1) continue;
-        double nd = dist[u] + (all[u] - all[v]).norm();
+        // Edges only to nodes within reach (and always to a goal): in a
+        // crowded room the full visibility graph is quadratic for a path that
+        // only steers the surrogate; the exact verdict never uses it.
+        double len = (all[u] - all[v]).norm();
+        if (kind[v] != 2 && kind[u] != 1 && len > kNeighbourReach) continue;
+        double nd = dist[u] + len;
         if (nd >= dist[v]) continue;
         if (!SegmentFree(all[u], all[v], r)) continue;
         dist[v] = nd;
