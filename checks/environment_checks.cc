@@ -167,6 +167,9 @@ CheckResult CheckAcousticSeparation(const Constraint& c, const CheckContext& ctx
     r.status = CheckStatus::kPass;
     r.margin = 0;
   }
+  // Too close with nothing between: both ends offend (as zone_separation's anchors do).
+  if (r.fail())
+    for (int i : ends) AddOffender(&r, ctx.Name(i));
   r.detail = "separation " + Fmt(dist, 2) + " m" + (screened ? ", a tall item stands between" : "");
   return r;
 }

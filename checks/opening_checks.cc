@@ -35,13 +35,15 @@ Box OpeningFrontBox(const RoomModel& room, const Opening& o, double depth, doubl
   return b;
 }
 
-// Deepest penetration of any obstacle into `region`, collecting offenders.
+// Deepest penetration of any obstacle into `region`, collecting offenders;
+// with `margin`, an obstacle closer than that to the region counts too
+// (SAT depth + margin), and the result is never below 0.
 double RegionIntrusion(const std::vector<Vec2>& region, const CheckContext& ctx, CheckResult* r,
-                       double min_top = -1e9) {
+                       double min_top = -1e9, double margin = 0.0) {
   double worst = 0;
   for (const auto& [id, poly] : ctx.Obstacles()) {
     if (id >= 0 && ctx.layout.items[id].top <= min_top) continue;
-    double d = ConvexPenetration<double>(region, poly);
+    double d = ConvexPenetration<double>(region, poly) + margin;
     if (d > kContactTolerance) AddOffender(r, id >= 0 ? ctx.Name(id) : std::string("radiator"));
     worst = std::max(worst, d);
   }
@@ -57,7 +59,9 @@ CheckResult CheckDoorSwingClear(const Constraint& c, const CheckContext& ctx) {
   for (const Opening* o : SelectedOpenings(c, "doors", ctx, OpeningKind::kDoor)) {
     auto sector = ctx.room.SwingSector(*o);
     if (sector.empty()) continue;
-    double d = RegionIntrusion(sector, ctx, &r) + c.Num("margin_m");
+    // The margin applies per obstacle: added after the clamp at 0 it failed
+    // every in-swinging door by exactly margin_m, even in an empty room.
+    double d = RegionIntrusion(sector, ctx, &r, -1e9, c.Num("margin_m"));
     doors.push_back({{"door", o->name}, {"intrusion_m", d}});
     worst = std::max(worst, d);
   }

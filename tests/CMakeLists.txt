@@ -37,3 +37,6 @@ f2s_test(render html_report SOURCES render/html_report_test.cc DEPS f2s_render P
 f2s_test(render browser SOURCES render/browser_test.cc DEPS f2s_dsl PkgConfig::CAIRO)
 add_dependencies(test_render_browser f2s)
 f2s_test(checks openings SOURCES checks/opening_test.cc DEPS f2s_checks)
+f2s_test(checks relations SOURCES checks/relation_test.cc DEPS f2s_checks)
+f2s_test(checks activities SOURCES checks/activity_test.cc DEPS f2s_checks)
+f2s_test(checks environment SOURCES checks/environment_test.cc DEPS f2s_checks)

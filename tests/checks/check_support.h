@@ -20,6 +20,7 @@
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
 #include "geometry/distance.h"
+#include "geometry/sat.h"
 #include "tests/dsl/test_support.h"
 
 namespace f2s_test {
