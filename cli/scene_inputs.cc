@@ -1,11 +1,12 @@
 #include "cli/scene_inputs.h"
 
 #include "dsl/constraints_io.h"
+#include "dsl/implicit_constraints.h"
 #include "dsl/scene_io.h"
 
 namespace f2s::cli {
 
-Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path) {
+Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path, bool implicit) {
   Inputs in;
   in.scene_path = scene_path;
   in.scene = LoadScene(scene_path);
@@ -13,6 +14,7 @@ Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_
   if (!constraints_path.empty()) {
     in.constraints = LoadConstraints(constraints_path);
     BindToScene(*in.constraints, in.scene);
+    if (implicit) AddImplicitConstraints(&*in.constraints);
   }
   return in;
 }

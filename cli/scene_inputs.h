@@ -21,6 +21,8 @@ struct Inputs {
 // `constraints_path` may be empty. A scene path that ends in
 // "constraints.json"-style content is not guessed: the first positional
 // argument is always the scene.
-Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path);
+// With `implicit`, T1 constraints the file leaves out are added
+// (dsl/implicit_constraints.h).
+Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path, bool implicit = true);
 
 }  // namespace f2s::cli

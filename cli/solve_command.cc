@@ -57,6 +57,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     int threads = 1;
     double time_limit = 30;
     bool quiet = false;
+    bool no_implicit = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scene", o->scene, "scene file")->required();
@@ -69,8 +70,9 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--trace", o->trace, "per-iteration convergence trace (CSV)");
   cmd->add_option("--html", o->html, "self-contained HTML report: plans before/after, constraints by tier, convergence");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
+  cmd->add_flag("--no-implicit", o->no_implicit, "do not add the T1 constraints a file leaves out");
   cmd->callback([=]() {
-    Inputs in = LoadInputs(o->scene, o->constraints);
+    Inputs in = LoadInputs(o->scene, o->constraints, !o->no_implicit);
     SolveOptions so;
     so.seed = o->seed;
     so.time_limit_s = o->time_limit;

@@ -109,7 +109,7 @@ void RegisterValidate(CLI::App& app, int* exit_code) {
   cmd->add_option("scene", *scene, "scene file (the layout DSL)")->required();
   cmd->add_option("constraints", *constraints, "constraint file (function2scene/constraints@1)");
   cmd->callback([=]() {
-    Inputs in = LoadInputs(*scene, *constraints);
+    Inputs in = LoadInputs(*scene, *constraints, /*implicit=*/false);
     PrintSummary(in, std::cout);
     std::cout << "ok\n";
     *exit_code = kExitOk;

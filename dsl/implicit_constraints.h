@@ -1,0 +1,14 @@
+#pragma once
+// The paper's T1 holds for every layout whether or not a file spells it
+// out: a constraint file that has no inside_room, no_overlap or
+// door_swing_clear constraint gets one over every item (ids "implicit-...",
+// rule text saying so). Commands add them unless told not to
+// (--no-implicit); docs/format.md lists this as an extension.
+#include "dsl/constraints.h"
+
+namespace f2s {
+
+// Returns how many constraints were added.
+int AddImplicitConstraints(ConstraintSet* set);
+
+}  // namespace f2s
