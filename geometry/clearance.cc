@@ -153,7 +153,10 @@ double ClearanceSolver::Clearance(const Vec2& p, int* nearest) const {
 
 std::vector<Vec2> ClearanceSolver::FreeRepresentatives(const PathEnd& e, double r) const {
   std::vector<Vec2> reps;
-  for (const auto& [a, b] : e.segments) {
+  for (const auto& segment : e.segments) {
+    // Named copies, not structured bindings: lambdas below capture them
+    // (C++17 forbids capturing a binding; clang rejects it).
+    const Vec2 a = segment.first, b = segment.second;
     Vec2 d = b - a;
     if (d.norm() < 1e-9) {
       if (Clearance(a) >= r) reps.push_back(a);
