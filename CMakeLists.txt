@@ -50,6 +50,7 @@ if(BUILD_BENCHMARKS)
 endif()
 
 add_subdirectory(dsl)
+add_subdirectory(generate)
 add_subdirectory(geometry)
 add_subdirectory(checks)
 add_subdirectory(costs)

@@ -5,3 +5,6 @@ target_link_libraries(f2s PRIVATE f2s_llm)
 # render (issue 8): f2s render, and --html on f2s solve
 target_sources(f2s PRIVATE render_command.cc)
 target_link_libraries(f2s PRIVATE f2s_render)
+# generate (issue 5): f2s generate, synthetic cases for benchmarks and tests
+target_sources(f2s PRIVATE generate_command.cc)
+target_link_libraries(f2s PRIVATE f2s_generate)

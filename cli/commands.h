@@ -16,5 +16,6 @@ void RegisterSolve(CLI::App& app, int* exit_code);
 void RegisterParse(CLI::App& app, int* exit_code);
 void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterRoom(CLI::App& app, int* exit_code);
+void RegisterGenerate(CLI::App& app, int* exit_code);
 
 }  // namespace f2s::cli

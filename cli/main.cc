@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   RegisterParse(app, &exit_code);
   RegisterRender(app, &exit_code);
   RegisterRoom(app, &exit_code);
+  RegisterGenerate(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
