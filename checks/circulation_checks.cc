@@ -126,9 +126,17 @@ CheckResult CheckUseFaceOpen(const Constraint& c, const CheckContext& ctx) {
     const ItemGeom& g = ctx.layout.items[i];
     if (it.orientation == Orientation::kSymmetric) continue;
     // Centroid of the open floor around the item (footprints removed).
-    std::vector<ConvexPolygon> obs = obstacles;
-    obs.push_back(ctx.Footprint(i));
     double radius = c.Num("radius_m") + std::max(g.box.half_w, g.box.half_d);
+    // Only obstacles that reach the disc change the free region.
+    std::vector<ConvexPolygon> obs{ctx.Footprint(i)};
+    for (const auto& o : obstacles) {
+      double reach = 0;
+      Vec2 oc = Vec2::Zero();
+      for (const auto& p : o) oc += p;
+      oc /= double(o.size());
+      for (const auto& p : o) reach = std::max(reach, (p - oc).norm());
+      if ((oc - g.box.pose.center()).norm() <= radius + reach) obs.push_back(o);
+    }
     FreeRegion free = FreeArea(ctx.room.floor, DiscPolygon(g.box.pose.center(), radius, 24), obs);
     double err = 180;
     if (free.area > 1e-6) {

@@ -1,6 +1,8 @@
 // A1, A3, A4: free activity zones, zone separation, workflow length.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "checks/check_util.h"
 #include "checks/checks.h"
@@ -32,8 +34,12 @@ bool FindWitness(const Box& anchor, double angle, double hw, double hd, double m
     }
   std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   if (cand.size() > 1500) cand.resize(1500);
+  // Centres closer to the anchor than both inscribed radii overlap it.
+  double skip = std::min(anchor.half_w, anchor.half_d) + std::min(hw, hd);
   for (const auto& [dist, c] : cand) {
+    if (dist < skip) continue;
     Box rect{Pose2<double>{c.x(), c.y(), -angle}, hw, hd};
+    if (BoxBoxPenetration(rect, anchor) > 0) continue;
     auto poly = BoxPolygon(rect);
     bool ok = true;
     for (const auto& o : obstacles)
@@ -54,6 +60,33 @@ FreeRectangle BestZoneRectangle(const Zone& z, double w, double d, double max_di
   std::vector<ConvexPolygon> obstacles;
   for (auto& [id, poly] : ctx.Obstacles()) obstacles.push_back(poly);
   const Box& ab = ctx.layout.items[anchor].box;
+  // The last witness for this zone, re-verified: layouts change a little
+  // between evaluations, so it usually still holds. Thread-local, because
+  // the solver's search evaluates candidates on threads.
+  struct Cached { Vec2 offset; double angle_rel, hw, hd; };
+  thread_local std::map<std::string, Cached> cache;
+  std::string key = z.id + "|" + std::to_string(w) + "|" + std::to_string(d) + "|" + std::to_string(max_distance);
+  auto hit = cache.find(key);
+  if (hit != cache.end()) {
+    const Cached& k = hit->second;
+    Vec2 c = ab.pose.ToWorld(k.offset.x(), k.offset.y());
+    double angle = k.angle_rel - ab.pose.phi;
+    Box rect{Pose2<double>{c.x(), c.y(), -angle}, k.hw, k.hd};
+    auto poly = BoxPolygon(rect);
+    bool ok = BoxOutsideDepth(rect, ctx.room.floor) <= 0 &&
+              ConvexConvexDistance(poly, BoxPolygon(ab)) <= max_distance;
+    for (size_t o = 0; ok && o < obstacles.size(); ++o) ok = ConvexPenetration<double>(poly, obstacles[o]) <= 0;
+    if (ok) {
+      best.found = true;
+      best.center = c;
+      best.angle = angle + (k.hw == 0.5 * w ? 0.0 : 0.5 * kPi);
+      best.feasible_area = -1;
+      return best;
+    }
+  }
+  auto remember = [&](const Vec2& c, double angle, double hw, double hd) {
+    cache[key] = Cached{ab.pose.ToLocal(c), angle + ab.pose.phi, hw, hd};
+  };
   // Anchor-aligned and world-aligned, either way round. The yaw of a box's
   // width axis in (x, z) is -phi (local +X maps to (cos phi, -sin phi)).
   const double angles[2] = {-ab.pose.phi, 0.0};
@@ -62,6 +95,7 @@ FreeRectangle BestZoneRectangle(const Zone& z, double w, double d, double max_di
       double hw = 0.5 * (swap ? d : w), hd = 0.5 * (swap ? w : d);
       Vec2 c;
       if (FindWitness(ab, angle, hw, hd, max_distance, obstacles, ctx.room.floor, &c)) {
+        remember(c, angle, hw, hd);
         best.found = true;
         best.center = c;
         best.angle = angle + (swap ? 0.5 * kPi : 0.0);
