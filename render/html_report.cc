@@ -37,18 +37,24 @@ const char* kCss = R"css(
 body { font: 14px/1.45 "DejaVu Sans", Verdana, Arial, sans-serif; color: var(--ink); margin: 0; background: var(--bg); }
 header, section, footer { max-width: 1280px; margin: 0 auto; padding: 12px 24px; }
 header { border-bottom: 1px solid var(--line); background: #fff; max-width: none; }
-header h1 { margin: 4px 0; font-size: 22px; }
-h2 { font-size: 18px; margin: 22px 0 8px; border-bottom: 1px solid var(--line); padding-bottom: 4px; }
+header h1 { margin: 2px 0; font-size: 21px; }
+header { padding: 8px 24px; }
+h2 { font-size: 18px; margin: 14px 0 8px; border-bottom: 1px solid var(--line); padding-bottom: 4px; }
 h3 { font-size: 15px; margin: 16px 0 6px; }
 td:first-child code { white-space: nowrap; }
 code { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; font-size: 12.5px; }
 .sources { color: var(--muted); margin: 2px 0; }
-.cards { display: flex; flex-wrap: wrap; gap: 10px; margin: 8px 0; }
+.summary { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
+.summary table { margin: 0; }
+.cards { display: flex; flex-wrap: wrap; gap: 10px; margin: 0 0 8px; }
+.summary .cards { display: grid; grid-template-columns: repeat(3, minmax(140px, 1fr)); }
 .card { background: #fff; border: 1px solid var(--line); border-radius: 6px; padding: 8px 14px; min-width: 150px; }
 .card .v { font-size: 20px; font-weight: bold; }
 .card .k { color: var(--muted); font-size: 12px; }
 .card.good .v { color: var(--pass); } .card.bad .v { color: var(--fail); }
 table { border-collapse: collapse; background: #fff; margin: 6px 0 12px; font-size: 13px; }
+table.tiers { font-size: 12.5px; }
+table.tiers td, table.tiers th { padding: 1px 7px; }
 th, td { border: 1px solid var(--line); padding: 3px 7px; text-align: left; vertical-align: top; }
 th { background: #f1f1f1; font-weight: bold; }
 td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
@@ -379,7 +385,8 @@ std::string SolveReportHtml(const Scene& input, const RoomModel& room, const Con
   b << "</header>\n";
 
   // Summary.
-  b << "<section id=\"summary\">\n<h2>Summary</h2>\n<div class=\"cards\">\n";
+  // Compact, so that the first plans show without scrolling.
+  b << "<section id=\"summary\">\n<h2>Summary</h2>\n<div class=\"summary\">\n<div class=\"cards\">\n";
   b << Card(r.after.t1_all_pass() ? "holds" : "fails", "T1 (hard) after", r.after.t1_all_pass() ? "good" : "bad");
   b << Card(std::to_string(r.before.numeric_passed()) + " \xE2\x86\x92 " + std::to_string(r.after.numeric_passed()) + " / " +
                 std::to_string(r.after.numeric_total()),
@@ -389,14 +396,14 @@ std::string SolveReportHtml(const Scene& input, const RoomModel& room, const Con
   int iters = 0;
   for (const auto& t : r.tiers) iters += t.iterations;
   b << Card(std::to_string(iters), "solver iterations");
-  b << "</div>\n" << TierSummaryTable({&r.before, &r.after}, {"before", "after"}, nullptr) << "</section>\n";
+  b << "</div>\n" << TierSummaryTable({&r.before, &r.after}, {"before", "after"}, nullptr) << "</div>\n</section>\n";
 
   // Plans.
   b << "<section id=\"plans\">\n<h2>Plans, before and after</h2>\n";
   for (const auto& m : AllModes(set)) {
     b << "<h3>mode " << HtmlEscape(m) << "</h3>\n<div class=\"plans mode-" << HtmlEscape(m) << "\">\n";
-    b << "<figure class=\"plan before\">\n" << PlanSvg(input, room, set, r.before, m, 620, 8, "before") << "</figure>\n";
-    b << "<figure class=\"plan after\">\n" << PlanSvg(r.scene, room, set, r.after, m, 620, 8, "after") << "</figure>\n";
+    b << "<figure class=\"plan before\">\n" << PlanSvg(input, room, set, r.before, m, 560, 8, "before") << "</figure>\n";
+    b << "<figure class=\"plan after\">\n" << PlanSvg(r.scene, room, set, r.after, m, 560, 8, "after") << "</figure>\n";
     b << "</div>\n";
   }
   b << "</section>\n";
@@ -502,10 +509,10 @@ std::string ComparisonReportHtml(const std::vector<ComparisonCase>& cases, const
       b << "<h3>mode " << HtmlEscape(mode) << "</h3>\n<div class=\"plans mode-" << HtmlEscape(mode) << "\">\n";
       for (const auto& m : c.methods)
         b << "<figure class=\"plan method\">\n"
-          << PlanSvg(m.scene, *c.room, *c.constraints, m.evaluation, mode, 620, 8, m.method) << "</figure>\n";
+          << PlanSvg(m.scene, *c.room, *c.constraints, m.evaluation, mode, 560, 8, m.method) << "</figure>\n";
       b << "</div>\n<details><summary>input plan, mode " << HtmlEscape(mode) << "</summary>\n<div class=\"plans\">"
         << "<figure class=\"plan input\">\n"
-        << PlanSvg(*c.input, *c.room, *c.constraints, *ie, mode, 620, 8, "input") << "</figure></div>\n</details>\n";
+        << PlanSvg(*c.input, *c.room, *c.constraints, *ie, mode, 560, 8, "input") << "</figure></div>\n</details>\n";
     }
     // Constraints, one column per method (the last two compared).
     std::string cons = ConstraintsSection(*c.constraints, evals, names, c.methods.size() == 2, sid + "-constraints");

@@ -217,6 +217,17 @@ Mode ResolveMode(const ConstraintSet* set, const std::string& mode) {
   return *m;
 }
 
+// Item colours by category, for items the scene gives no colour.
+Rgba CategoryColor(const std::string& category) {
+  static const std::map<std::string, const char*> table = {
+      {"bed", "#8fa8c8"},   {"sofa", "#7d9cc4"},  {"chair", "#7a7a7a"}, {"desk", "#c49a6c"},
+      {"table", "#b5835a"}, {"storage", "#9c7b5b"}, {"screen", "#3a3a3a"}, {"rug", "#d8c8b0"},
+      {"lamp", "#e8d9a8"},  {"plant", "#6a9f5b"}, {"curtain", "#c8c8c8"}, {"stove", "#b0b0b0"},
+      {"oven", "#b0b0b0"},  {"fireplace", "#a0523d"}, {"heater", "#d9a07a"}};
+  auto it = table.find(category);
+  return it == table.end() ? kItemDefault : Rgba::Hex(it->second);
+}
+
 std::string TierLabel(int tier) { return "T" + std::to_string(tier); }
 
 std::string ItemKindClass(const Item& it) {
@@ -453,7 +464,7 @@ void PlanView::Data::Collect(const PlanInput& in) {
 
 void PlanView::Data::Layout() {
   width = std::max(240, opt.width_px);
-  font = std::clamp(width * 0.0115, 8.0, 13.0);
+  font = std::clamp(width * 0.0115, 10.0, 13.0);
   margin = std::max(8.0, font * 1.3);
   label_pad = font * 1.6 + 6;
 
@@ -615,7 +626,7 @@ void PlanView::Data::DrawItems(Canvas* c) const {
   for (int i : order) {
     const Item& it = sc.furniture[i];
     const ItemGeom& g = layout.items[i];
-    Rgba base = it.color ? Rgba::Hex(*it.color, kItemDefault) : kItemDefault;
+    Rgba base = it.color ? Rgba::Hex(*it.color, CategoryColor(it.category)) : CategoryColor(it.category);
     std::string cls = "item " + ItemKindClass(it) + (IsOffender(it.name) ? " offender" : "");
     std::string tip = it.name + " (" + it.category + ", " + it.placement.ToString() + "): " +
                       Num(2 * g.box.half_w) + " \xC3\x97 " + Num(2 * g.box.half_d) + " m, facing " +

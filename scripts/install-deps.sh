@@ -9,4 +9,4 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ccache pkg-config python3 \
   libceres-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   nlohmann-json3-dev libcurl4-openssl-dev libcli11-dev libcairo2-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev chromium
