@@ -36,6 +36,8 @@ f2s_test(render plan_png SOURCES render/plan_png_test.cc DEPS f2s_render PkgConf
 f2s_test(render html_report SOURCES render/html_report_test.cc DEPS f2s_render PkgConfig::CAIRO)
 f2s_test(render browser SOURCES render/browser_test.cc DEPS f2s_dsl PkgConfig::CAIRO)
 add_dependencies(test_render_browser f2s)
+f2s_test(render cli_render SOURCES render/cli_render_test.cc DEPS f2s_dsl PkgConfig::CAIRO)
+add_dependencies(test_render_cli_render f2s)
 f2s_test(checks openings SOURCES checks/opening_test.cc DEPS f2s_checks)
 f2s_test(checks relations SOURCES checks/relation_test.cc DEPS f2s_checks)
 f2s_test(checks activities SOURCES checks/activity_test.cc DEPS f2s_checks)

@@ -142,6 +142,27 @@ TEST(PlanSvg, BlockedPathShowsTheBottleneck) {
   EXPECT_TRUE(markers[0]->HasClass("fail"));
 }
 
+TEST(PlanSvg, SolverZonesFromTheScene) {
+  Case c = MakeCase();
+  // What the solver records: a free rectangle per zone and mode.
+  c.scene.zones = f2s::Json::parse(
+      R"([{"id": "work_area", "mode": "day", "center": [0.3, -0.8], "size_m": [0.8, 0.8], "facing": 180}])");
+  auto tip = [](const XmlNode* g) { return g->children.empty() ? std::string() : g->children[0]->text; };
+  auto day = ParseOrFail(RenderPlanSvg(PlanInput{&c.scene, &c.room, &c.set, nullptr}, "day"));
+  ASSERT_TRUE(day);
+  auto rects = day->All("g", "zone-rect");
+  ASSERT_EQ(rects.size(), 1u);  // the solver's, instead of the check's
+  EXPECT_NE(tip(rects[0]).find("placed by the solver"), std::string::npos);
+  auto pts = rects[0]->All("polygon").at(0)->Attr("points");
+  // At night the scene has none: the zone_free check's rectangle is drawn.
+  auto night = ParseOrFail(RenderPlanSvg(PlanInput{&c.scene, &c.room, &c.set, nullptr}, "night"));
+  ASSERT_TRUE(night);
+  auto nrects = night->All("g", "zone-rect");
+  ASSERT_EQ(nrects.size(), 1u);
+  EXPECT_NE(tip(nrects[0]).find("found by the check"), std::string::npos);
+  EXPECT_NE(nrects[0]->All("polygon").at(0)->Attr("points"), pts);
+}
+
 TEST(PlanSvg, SceneWithoutConstraints) {
   Case c = MakeCase();
   std::string svg = f2s::render::RenderPlanSvg(c.scene, c.room, nullptr, "", 640);
