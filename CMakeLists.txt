@@ -9,6 +9,7 @@ endif()
 option(BUILD_TESTING "Build the GoogleTest suite" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(F2S_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(F2S_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; implies ASan + UBSan)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +23,17 @@ endif()
 
 if(F2S_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(F2S_FUZZ)
+  # Every library the targets reach is instrumented for coverage; only the
+  # fuzz targets themselves link libFuzzer's main (fuzz/CMakeLists.txt).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "F2S_FUZZ=ON needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14); see scripts/fuzz.sh")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+                      -Wno-unknown-warning-option)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -63,4 +75,7 @@ if(BUILD_TESTING)
 endif()
 if(BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(F2S_FUZZ)
+  add_subdirectory(fuzz)
 endif()
