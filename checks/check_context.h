@@ -20,6 +20,11 @@ struct CheckContext {
   const Mode& mode;
   const ModeLayout& layout;
   bool want_paths = true;  // shortest paths for reports and surrogates; pass/fail never needs them
+  // zone_free witnesses found in this context, re-verified before reuse
+  // (several constraints may test one zone). Per context, so results never
+  // depend on what was evaluated before.
+  struct ZoneWitness { Vec2 center; double angle, hw, hd; };
+  mutable std::map<std::string, ZoneWitness> zone_witnesses;
 
   CheckContext(const Scene& s, const RoomModel& r, const ConstraintSet& c, const Mode& m, const ModeLayout& l)
       : scene(s), room(r), set(c), mode(m), layout(l) {}

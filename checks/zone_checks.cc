@@ -60,32 +60,25 @@ FreeRectangle BestZoneRectangle(const Zone& z, double w, double d, double max_di
   std::vector<ConvexPolygon> obstacles;
   for (auto& [id, poly] : ctx.Obstacles()) obstacles.push_back(poly);
   const Box& ab = ctx.layout.items[anchor].box;
-  // The last witness for this zone, re-verified: layouts change a little
-  // between evaluations, so it usually still holds. Thread-local, because
-  // the solver's search evaluates candidates on threads.
-  struct Cached { Vec2 offset; double angle_rel, hw, hd; };
-  thread_local std::map<std::string, Cached> cache;
+  // A witness found earlier in this context for the same zone, re-verified.
   std::string key = z.id + "|" + std::to_string(w) + "|" + std::to_string(d) + "|" + std::to_string(max_distance);
-  auto hit = cache.find(key);
-  if (hit != cache.end()) {
-    const Cached& k = hit->second;
-    Vec2 c = ab.pose.ToWorld(k.offset.x(), k.offset.y());
-    double angle = k.angle_rel - ab.pose.phi;
-    Box rect{Pose2<double>{c.x(), c.y(), -angle}, k.hw, k.hd};
+  auto hit = ctx.zone_witnesses.find(key);
+  if (hit != ctx.zone_witnesses.end()) {
+    const auto& k = hit->second;
+    Box rect{Pose2<double>{k.center.x(), k.center.y(), -k.angle}, k.hw, k.hd};
     auto poly = BoxPolygon(rect);
-    bool ok = BoxOutsideDepth(rect, ctx.room.floor) <= 0 &&
-              ConvexConvexDistance(poly, BoxPolygon(ab)) <= max_distance;
+    bool ok = BoxOutsideDepth(rect, ctx.room.floor) <= 0 && ConvexConvexDistance(poly, BoxPolygon(ab)) <= max_distance;
     for (size_t o = 0; ok && o < obstacles.size(); ++o) ok = ConvexPenetration<double>(poly, obstacles[o]) <= 0;
     if (ok) {
       best.found = true;
-      best.center = c;
-      best.angle = angle + (k.hw == 0.5 * w ? 0.0 : 0.5 * kPi);
+      best.center = k.center;
+      best.angle = k.angle + (k.hw == 0.5 * w ? 0.0 : 0.5 * kPi);
       best.feasible_area = -1;
       return best;
     }
   }
   auto remember = [&](const Vec2& c, double angle, double hw, double hd) {
-    cache[key] = Cached{ab.pose.ToLocal(c), angle + ab.pose.phi, hw, hd};
+    ctx.zone_witnesses[key] = CheckContext::ZoneWitness{c, angle, hw, hd};
   };
   // Anchor-aligned and world-aligned, either way round. The yaw of a box's
   // width axis in (x, z) is -phi (local +X maps to (cos phi, -sin phi)).

@@ -44,10 +44,13 @@ struct Solver {
   const SolveOptions& opt;
   Clock::time_point start = Clock::now();
   SolveResult* result;
+  std::vector<BoxShape> relatives;  // on: items on their support roots
   // Penalty multiplier per (constraint, mode) of earlier tiers.
   std::map<std::pair<std::string, std::string>, double> rho;
 
-  bool OutOfTime() const { return Seconds(start) > opt.time_limit_s; }
+  bool OutOfTime() const {
+    return (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) || Seconds(start) > opt.time_limit_s;
+  }
 
   using Multipliers = std::map<std::pair<std::string, std::string>, double>;
 
@@ -61,7 +64,8 @@ struct Solver {
   TierRecord SolveWith(Scene* scene, int tier, int outer, int max_iterations, Multipliers* rho,
                        std::vector<IterationRecord>* trace) const {
     auto t_build = Clock::now();
-    PoseTable poses(*scene, set);
+    ReattachChildren(scene, relatives);
+    PoseTable poses(*scene, set, &relatives);
     TermOptions to;
     to.max_tier = tier;
     std::vector<Term> terms = BuildTerms(*scene, room, set, &poses, to);
@@ -209,7 +213,7 @@ struct Solver {
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
   SolveResult result;
-  Solver s{room, set, opt, Clock::now(), &result, {}};
+  Solver s{room, set, opt, Clock::now(), &result, SupportRelatives(input), {}};
   std::mt19937 rng(opt.seed);
   result.before = s.Eval(input);
   Scene best = input;
@@ -382,6 +386,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   }
 
   // Whole-degree facings, then a final T1 polish if rounding broke anything.
+  ReattachChildren(&best, s.relatives);
   Scene rounded = best;
   s.Finalize(&rounded);
   Evaluation re = s.Eval(rounded);

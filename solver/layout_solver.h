@@ -6,6 +6,7 @@
 // each tier the exact checks decide, and a tier that makes any earlier tier
 // worse is rolled back. Jittered restarts of the items that still break T1
 // unjam clusters. The result is never lexicographically worse than the input.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct SolveOptions {
   int threads = 1;           // search candidates solved in parallel
   int search_rounds = 6;     // rounds without an accepted move before the search stops
   int search_batch = 4;      // candidate moves per round
+  // Set (by a signal handler, another thread) to stop the solve at its next
+  // time-limit check, as if the time were up: the result is the best layout
+  // found so far, whole. Not owned; may be null.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct IterationRecord {

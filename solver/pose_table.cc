@@ -20,7 +20,45 @@ int Root(const Scene& scene, int item) {
 std::array<double, 3> PoseOf(const Item& it) { return {it.location.x(), it.location.z(), FacingToYaw(it.facing)}; }
 }  // namespace
 
-PoseTable::PoseTable(const Scene& scene, const ConstraintSet& set) : scene_(scene) {
+std::vector<BoxShape> SupportRelatives(const Scene& scene) {
+  std::vector<BoxShape> rel(scene.furniture.size());
+  for (size_t i = 0; i < scene.furniture.size(); ++i) {
+    const Item& it = scene.furniture[i];
+    BoxShape s;
+    s.hw = 0.5 * it.dimensions.x();
+    s.hd = 0.5 * it.dimensions.z();
+    int r = Root(scene, int(i));
+    if (r != int(i)) {
+      const Item& root = scene.furniture[r];
+      Pose2<double> rp = PoseFromFacing(root.location.x(), root.location.z(), root.facing);
+      Vec2 local = rp.ToLocal(Vec2(it.location.x(), it.location.z()));
+      // Keep the centre over the root's top.
+      double mx = std::max(0.0, 0.5 * root.dimensions.x() - 0.05), mz = std::max(0.0, 0.5 * root.dimensions.z() - 0.05);
+      s.ox = std::clamp(local.x(), -mx, mx);
+      s.oz = std::clamp(local.y(), -mz, mz);
+      s.dyaw = FacingToYaw(it.facing) - rp.phi;
+    }
+    rel[i] = s;
+  }
+  return rel;
+}
+
+void ReattachChildren(Scene* scene, const std::vector<BoxShape>& relatives) {
+  for (size_t i = 0; i < scene->furniture.size() && i < relatives.size(); ++i) {
+    int r = Root(*scene, int(i));
+    if (r == int(i)) continue;
+    const Item& root = scene->furniture[r];
+    Pose2<double> rp = PoseFromFacing(root.location.x(), root.location.z(), root.facing);
+    Vec2 c = rp.ToWorld(relatives[i].ox, relatives[i].oz);
+    Item& it = scene->furniture[i];
+    it.location.x() = c.x();
+    it.location.z() = c.y();
+    it.facing = YawToFacing(rp.phi + relatives[i].dyaw);
+  }
+}
+
+PoseTable::PoseTable(const Scene& scene, const ConstraintSet& set, const std::vector<BoxShape>* relatives)
+    : scene_(scene) {
   size_t n = scene.furniture.size();
   root_.resize(n);
   base_slot_.assign(n, -1);
@@ -51,6 +89,10 @@ PoseTable::PoseTable(const Scene& scene, const ConstraintSet& set) : scene_(scen
       slots_.push_back(s);
     }
   // on: children keep their pose relative to their support root.
+  if (relatives && relatives->size() == n) {
+    relative_ = *relatives;
+    return;
+  }
   for (size_t i = 0; i < n; ++i) {
     const Item& it = scene.furniture[i];
     BoxShape s;

@@ -23,9 +23,16 @@ struct PoseSlot {
   BoxShape zone_shape;       // zone rectangles
 };
 
+// Where every `on:` item sits on its support root (its local offset and yaw
+// there), taken once from the input: an item whose centre is off its
+// parent's top is brought onto it. Discrete moves and restarts move roots;
+// ReattachChildren puts the children back where they belong.
+std::vector<BoxShape> SupportRelatives(const Scene& scene);
+void ReattachChildren(Scene* scene, const std::vector<BoxShape>& relatives);
+
 class PoseTable {
  public:
-  PoseTable(const Scene& scene, const ConstraintSet& set);
+  PoseTable(const Scene& scene, const ConstraintSet& set, const std::vector<BoxShape>* relatives = nullptr);
 
   // The block an item's footprint hangs off in `mode` (its parent's for on: items).
   int SlotOf(int item, const Mode& mode) const;
