@@ -8,3 +8,6 @@ target_link_libraries(f2s PRIVATE f2s_render)
 # generate (issue 5): f2s generate, synthetic cases for benchmarks and tests
 target_sources(f2s PRIVATE generate_command.cc)
 target_link_libraries(f2s PRIVATE f2s_generate)
+# repair (issue 6): f2s repair (the paper's loop) and f2s compare (solver vs repair)
+target_sources(f2s PRIVATE repair_command.cc compare_command.cc)
+target_link_libraries(f2s PRIVATE f2s_repair)

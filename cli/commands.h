@@ -17,5 +17,7 @@ void RegisterParse(CLI::App& app, int* exit_code);
 void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterRoom(CLI::App& app, int* exit_code);
 void RegisterGenerate(CLI::App& app, int* exit_code);
+void RegisterRepair(CLI::App& app, int* exit_code);
+void RegisterCompare(CLI::App& app, int* exit_code);
 
 }  // namespace f2s::cli

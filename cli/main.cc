@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   RegisterRender(app, &exit_code);
   RegisterRoom(app, &exit_code);
   RegisterGenerate(app, &exit_code);
+  RegisterRepair(app, &exit_code);
+  RegisterCompare(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
