@@ -33,6 +33,35 @@ CheckResult CheckPathClearance(const Constraint& c, const CheckContext& ctx) {
     return r;
   }
   ClearanceReport rep = ctx.Clearance().Analyze(s, t, w, ctx.want_paths);
+  // Door and item ends sit at the depth made for w (w/2 + 1 cm): no disc
+  // wider than about w + 2 cm stands on them, so the widest passage measured
+  // from them stopped there and named the end's wall as the bottleneck of
+  // every passing path. When those ends are the limit (a disc 2 mm wider
+  // connects ends made for its own width), measure again with the ends made
+  // for each trial width.
+  auto connected_at = [&](double m) {
+    return ctx.Clearance().Connected(CombinedEnd(c.Sel("from"), ctx, m), CombinedEnd(c.Sel("to"), ctx, m), m);
+  };
+  const double kMaxWidth = 6.0, kTol = 1e-3;  // Analyze's bounds
+  if (rep.connected && rep.max_width < kMaxWidth - kTol && connected_at(rep.max_width + 2 * kTol)) {
+    // Gallop up from the cap, then bisect to 1 mm.
+    double lo = rep.max_width + 2 * kTol, hi = kMaxWidth;
+    for (double step = 0.05; lo + step < kMaxWidth; step *= 2) {
+      if (!connected_at(lo + step)) { hi = lo + step; break; }
+      lo += step;
+    }
+    if (hi == kMaxWidth && connected_at(kMaxWidth)) lo = kMaxWidth;
+    while (hi - lo > kTol) {
+      double m = 0.5 * (lo + hi);
+      (connected_at(m) ? lo : hi) = m;
+    }
+    rep.max_width = lo;
+    // The bottleneck from ends made for the found width (they admit 2 cm
+    // more); only named as offenders within 5 cm of the threshold.
+    ClearanceReport wide = ctx.Clearance().Analyze(CombinedEnd(c.Sel("from"), ctx, lo), CombinedEnd(c.Sel("to"), ctx, lo), lo, false);
+    rep.bottleneck = wide.bottleneck;
+    rep.bottleneck_ids = wide.bottleneck_ids;
+  }
   double measured = rep.connected ? std::max(rep.max_width, w) : std::min(rep.max_width, w - 1e-3);
   FinishAtLeast(&r, measured, w, 0.0);
   r.status = rep.connected ? CheckStatus::kPass : CheckStatus::kFail;

@@ -62,6 +62,54 @@ double SiteSiteDistance(const std::vector<Vec2>& s, const std::vector<Vec2>& t, 
   return best;
 }
 
+// The parameters t of the line a + t d closer than r to segment pq (the
+// chord of its capsule: two discs and a slab, one interval since the capsule
+// is convex); false when the line misses it. Exact, replacing a ternary
+// search and two bisections of the distance along the segment (180
+// distance evaluations per site, most of the cost of a path check).
+bool CapsuleChord(const Vec2& a, const Vec2& d, const Vec2& p, const Vec2& q, double r, double* lo, double* hi) {
+  double best_lo = std::numeric_limits<double>::infinity(), best_hi = -best_lo;
+  const double A = d.dot(d);
+  auto disc = [&](const Vec2& c) {
+    Vec2 w = a - c;
+    double B = 2 * d.dot(w), C = w.dot(w) - r * r;
+    double D = B * B - 4 * A * C;
+    if (D <= 0) return;
+    double sq = std::sqrt(D);
+    best_lo = std::min(best_lo, (-B - sq) / (2 * A));
+    best_hi = std::max(best_hi, (-B + sq) / (2 * A));
+  };
+  disc(p);
+  disc(q);
+  Vec2 e = q - p;
+  double len = e.norm();
+  if (len > 1e-12) {
+    Vec2 u = e / len, n(-u.y(), u.x());
+    double t0 = -std::numeric_limits<double>::infinity(), t1 = -t0;
+    // lo_v < c0 + t c1 < hi_v
+    auto clip = [&](double c0, double c1, double lo_v, double hi_v) {
+      if (c1 == 0) {
+        if (c0 <= lo_v || c0 >= hi_v) t1 = t0;
+        return;
+      }
+      double ta = (lo_v - c0) / c1, tb = (hi_v - c0) / c1;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    };
+    clip((a - p).dot(u), d.dot(u), 0.0, len);
+    clip((a - p).dot(n), d.dot(n), -r, r);
+    if (t0 < t1) {
+      best_lo = std::min(best_lo, t0);
+      best_hi = std::max(best_hi, t1);
+    }
+  }
+  if (!(best_lo < best_hi)) return false;
+  *lo = best_lo;
+  *hi = best_hi;
+  return true;
+}
+
 struct ParityUnionFind {
   std::vector<int> parent;
   std::vector<int> parity;  // parity to parent
@@ -179,22 +227,18 @@ std::vector<Vec2> ClearanceSolver::FreeRepresentatives(const PathEnd& e, double 
     }
     for (const auto& s : sites_) {
       if (PointSegmentDistance(s.center, a, b) > s.radius + r) continue;  // cannot reach the segment
-      // Distance to a convex site is convex along the segment.
-      auto f = [&](double t) { return SiteDistance(a + t * d, s); };
-      double lo = 0, hi = 1;
-      for (int it = 0; it < 50; ++it) {
-        double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (f(m1) < f(m2)) hi = m2; else lo = m1;
+      // Where the segment comes closer than r to the site: the chord of the
+      // site dilated by r, one interval (convex), from its edges' capsules.
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      size_t ne = s.poly.size() == 2 ? 1 : s.poly.size();
+      for (size_t k = 0; k < ne; ++k) {
+        double l, h;
+        if (!CapsuleChord(a, d, s.poly[k], s.poly[(k + 1) % s.poly.size()], r, &l, &h)) continue;
+        lo = std::min(lo, l);
+        hi = std::max(hi, h);
       }
-      double tm = 0.5 * (lo + hi);
-      if (f(tm) >= r) continue;
-      double l0 = 0, l1 = tm;
-      if (f(0) < r) l1 = 0;
-      else for (int it = 0; it < 40; ++it) { double m = 0.5 * (l0 + l1); (f(m) < r ? l1 : l0) = m; }
-      double r0 = tm, r1 = 1;
-      if (f(1) < r) r0 = 1;
-      else for (int it = 0; it < 40; ++it) { double m = 0.5 * (r0 + r1); (f(m) < r ? r0 : r1) = m; }
-      blocked.emplace_back(l1, r0);
+      if (!(lo < hi) || hi <= 0 || lo >= 1) continue;
+      blocked.emplace_back(std::max(0.0, lo), std::min(1.0, hi));
     }
     std::sort(blocked.begin(), blocked.end());
     double cursor = 0;

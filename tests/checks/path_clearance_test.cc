@@ -230,9 +230,18 @@ TEST(PathClearance, DoorEndIsASegmentAcrossTheDoor) {
   // Starts on the segment x = -3 + 0.35 + 0.01, z in [-0.45, 0.45].
   EXPECT_NEAR(r.data["path"].front()[0].get<double>(), -3 + 0.36, 1e-6);
   EXPECT_LE(std::fabs(r.data["path"].front()[1].get<double>()), 0.45 + 1e-9);
-  // The end segment sits at the depth for the requested width (0.36 m), so
-  // the widest disc measured from it is 0.72, a lower bound of the 0.80 gap.
-  EXPECT_NEAR(r.data["max_width_m"].get<double>(), 0.72, kWidthTol);
+  // The end segment sits at the depth for the requested width (0.36 m) and
+  // admits no disc wider than 0.72; the widest passage is measured with ends
+  // made for each trial width: the 0.80 gap, and 0.10 of slack names no one.
+  EXPECT_NEAR(r.data["max_width_m"].get<double>(), 0.80, kWidthTol);
+  EXPECT_NEAR(r.measured, 0.80, kWidthTol);
+  EXPECT_NEAR(r.data["bottleneck"][1].get<double>(), 0.0, 1e-6);
+  EXPECT_THAT(r.offenders, IsEmpty());
+  // Just above the requested width: the gap (not the wall at the door) is named.
+  CheckResult tight = CheckOne(scene, Path(0.77, "door:door_main", "point:[2, 0]"));
+  EXPECT_TRUE(tight.pass());
+  EXPECT_NEAR(tight.data["max_width_m"].get<double>(), 0.80, kWidthTol);
+  EXPECT_THAT(tight.offenders, UnorderedElementsAre("box_north", "box_south"));
   // At 0.914 the end is 0.467 m deep and the 0.80 gap is the bottleneck.
   CheckResult fail = CheckOne(scene, Path(0.914, "door:door_main", "point:[2, 0]"));
   EXPECT_TRUE(fail.fail());
@@ -248,6 +257,10 @@ TEST(PathClearance, ItemEndUsesItsFrontAccessSide) {
   // Front face x = 2.4; the end segment is max(0.3, 0.457 + 0.01) in front.
   EXPECT_NEAR(r.data["path"].back()[0].get<double>(), 2.4 - 0.467, 1e-6);
   EXPECT_NEAR(r.data["path_length_m"].get<double>(), 2.4 - 0.467 + 2.0, 1e-6);
+  // Nothing narrows the way: the widest disc is the start point's 2.0 m
+  // (1.0 to the west wall), and nobody is named.
+  EXPECT_NEAR(r.data["max_width_m"].get<double>(), 2.0, kWidthTol);
+  EXPECT_THAT(r.offenders, IsEmpty());
 }
 
 TEST(PathClearance, WithoutPathsPassFailIsTheSame) {
@@ -275,6 +288,55 @@ TEST(ClearanceSolver, ParityPredicateAgreesWithHandWidths) {
   // Both ends on the same side: always connected below their clearance.
   EXPECT_TRUE(solver.Connected(s, PathEnd::Point({-1.2, 1.0}), 1.5));
   EXPECT_NEAR(solver.Clearance({-1.2, 0}), 0.8, 1e-12);  // to the west wall
+}
+
+}  // namespace
+}  // namespace f2s
+
+namespace f2s {
+namespace {
+
+// A deterministic LCG for the randomized scenes below.
+struct Lcg {
+  uint64_t s;
+  double U(double lo, double hi) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(s >> 11) / 9007199254740992.0;
+  }
+};
+
+TEST(ClearanceSolver, SegmentEndAgreesWithItsSampledPoints) {
+  // A segment end connects iff some point of it does. Point ends use only
+  // the clearance at the point; segment ends use the exact blocked
+  // intervals along the segment (capsule chords). Random boxes in a square
+  // and an L floor; 0.5 mm samples can only miss free pieces shorter than that.
+  Lcg g{7};
+  int compared = 0, connected = 0;
+  for (int scene = 0; scene < 60; ++scene) {
+    Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
+                              : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
+    std::vector<ClearanceObstacle> obs;
+    for (int k = 0; k < 2 + scene % 6; ++k) {
+      Box b{Pose2<double>{g.U(-1.8, 1.8), g.U(-1.8, 1.8), g.U(0, kPi)}, g.U(0.1, 0.6), g.U(0.1, 0.6)};
+      auto c = b.Corners();
+      obs.push_back({{c[0], c[1], c[2], c[3]}, k});
+    }
+    ClearanceSolver solver(floor, obs);
+    Vec2 a(g.U(-1.9, 1.9), g.U(-1.9, 1.9));
+    Vec2 b = a + Vec2(g.U(-0.5, 0.5), g.U(-0.5, 0.5));
+    PathEnd t = PathEnd::Point({g.U(-1.9, 1.9), g.U(-1.9, 1.9)});
+    for (double w : {0.3, 0.6, 0.9}) {
+      bool seg = solver.Connected(PathEnd{{{a, b}}}, t, w);
+      bool any = false;
+      const int n = int(std::ceil((b - a).norm() / 5e-4));
+      for (int k = 0; k <= n && !any; ++k) any = solver.Connected(PathEnd::Point(a + (b - a) * (double(k) / n)), t, w);
+      EXPECT_EQ(seg, any) << "scene " << scene << " width " << w;
+      ++compared;
+      connected += seg;
+    }
+  }
+  EXPECT_GT(connected, 20);  // the sample exercises both answers
+  EXPECT_LT(connected, compared - 20);
 }
 
 }  // namespace
