@@ -273,6 +273,22 @@ struct Builder {
       for (int m = 0; m < n; ++m) pts.push_back(path[k] + (path[k + 1] - path[k]) * (double(m) / n));
     }
     if (!path.empty()) pts.push_back(path.back());
+    // A shortest path hugs one side of each passage. Slide every interior
+    // waypoint across the path to where the clearance peaks (the passage's
+    // middle), so that the residuals push both sides apart.
+    for (size_t k = 1; k + 1 < pts.size(); ++k) {
+      Vec2 t = pts[k + 1] - pts[k - 1];
+      if (t.norm() < 1e-9) continue;
+      Vec2 n(-t.y() / t.norm(), t.x() / t.norm());
+      double lo = -0.4, hi = 0.4;
+      auto f = [&](double u) { return cs.Clearance(pts[k] + u * n); };
+      for (int it = 0; it < 30; ++it) {
+        double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        if (f(m1) < f(m2)) lo = m1; else hi = m2;
+      }
+      double u = 0.5 * (lo + hi);
+      if (f(u) > f(0.0)) pts[k] += u * n;
+    }
     for (const auto& q : pts)
       for (int i : Obstacles())
         // Weighted by the waypoint spacing, so a path's pull is an integral
