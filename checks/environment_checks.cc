@@ -119,15 +119,18 @@ CheckResult CheckGlare(const Constraint& c, const CheckContext& ctx) {
       sc /= double(screens.size());
       if ((sc - eye).norm() > 1e-6) forward = (sc - eye).normalized();
     }
+    double own = 180;  // this viewer's nearest window (worst is over all viewers)
     for (const Opening* w : Windows(c, ctx)) {
       double direct = AngleToWindow(eye, forward, ctx, *w);
+      own = std::min(own, direct);
       if (direct < worst) { worst = direct; why = "window " + w->name + " in the forward view of " + ctx.Name(v); }
       if (!screens.empty()) {
         double reflected = AngleToWindow(eye, -forward, ctx, *w);
+        own = std::min(own, reflected);
         if (reflected < worst) { worst = reflected; why = "window " + w->name + " behind " + ctx.Name(v) + " reflects in the screen"; }
       }
     }
-    if (worst < cone) AddOffender(&r, ctx.Name(v));
+    if (own < cone) AddOffender(&r, ctx.Name(v));
   }
   FinishAtLeast(&r, worst, cone, 1e-6);
   r.unit = "deg";

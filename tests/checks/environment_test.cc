@@ -96,6 +96,17 @@ TEST(Glare, WindowBehindReflectsInTheScreen) {
   EXPECT_NE(reflected.detail.find("reflects"), std::string::npos) << reflected.detail;
 }
 
+TEST(Glare, OnlyTheViewersWithGlareOffend) {
+  // Two viewers: the first faces the window, the second (listed after it)
+  // faces east, 76 deg off it: only the first is named.
+  Json scene = SceneJson(Room4(Json::array({NorthWindow()})),
+                         Json::array({Floor("chair", 0, 0, 0.5, 0.5, 0.9, 0), Floor("stool", 0, 1.0, 0.4, 0.4, 0.45, 90)}));
+  CheckResult r = CheckOne(scene, K("glare", "N2", {{"viewer", {"chair", "stool"}}}));
+  EXPECT_TRUE(r.fail());
+  EXPECT_NEAR(r.measured, 0.0, 1e-12);
+  EXPECT_THAT(r.offenders, ElementsAre("chair"));
+}
+
 // -------------------------------------------------------- acoustic_separation
 
 Json AcousticScene(bool bookcase) {
