@@ -11,3 +11,6 @@ target_link_libraries(f2s PRIVATE f2s_generate)
 # repair (issue 6): f2s repair (the paper's loop) and f2s compare (solver vs repair)
 target_sources(f2s PRIVATE repair_command.cc compare_command.cc)
 target_link_libraries(f2s PRIVATE f2s_repair)
+# design (issue 7): f2s design, brief -> room -> draft -> constraints -> solve -> judges -> reports
+target_sources(f2s PRIVATE design_command.cc)
+target_link_libraries(f2s PRIVATE f2s_design)

@@ -19,5 +19,6 @@ void RegisterRoom(CLI::App& app, int* exit_code);
 void RegisterGenerate(CLI::App& app, int* exit_code);
 void RegisterRepair(CLI::App& app, int* exit_code);
 void RegisterCompare(CLI::App& app, int* exit_code);
+void RegisterDesign(CLI::App& app, int* exit_code);
 
 }  // namespace f2s::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   RegisterGenerate(app, &exit_code);
   RegisterRepair(app, &exit_code);
   RegisterCompare(app, &exit_code);
+  RegisterDesign(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -50,3 +50,7 @@ f2s_test(checks modes SOURCES checks/modes_test.cc DEPS f2s_checks)
 f2s_test(checks report SOURCES checks/report_test.cc DEPS f2s_checks)
 target_compile_definitions(test_checks_report PRIVATE F2S_TEST_BINARY="$<TARGET_FILE:f2s>")
 add_dependencies(test_checks_report f2s)
+# design (issue 7): f2s design end to end against tests/llm/fake_openai_server.py
+f2s_test(design pipeline SOURCES design/design_test.cc DEPS f2s_design)
+target_compile_definitions(test_design_pipeline PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" F2S_TEST_BINARY="$<TARGET_FILE:f2s>")
+add_dependencies(test_design_pipeline f2s)
