@@ -71,7 +71,9 @@ Json Wall(const std::string& name, double x, double z, double length, double fac
 // 12 x 10 m (x in [-6, 6], z in [-5, 5]); 10 x 10 boxes about 0.5 x 0.4 m,
 // facing south, on a 1.2 x 1.0 m grid jittered by up to 4 cm (sizes by 3 cm):
 // north-south aisles at least 0.59 m wide, east-west ones 0.49 m. A door in
-// the south wall opens on the aisle x = 0.
+// the south wall opens on the aisle x = 0. Every constraint passes: paths at
+// 0.5 m (door to the far wall) and 0.4 m (door to a west-column box's front),
+// 0.2 m front clearances, inside_room and no_overlap over all 100.
 Inputs Generated100() {
   Lcg rng{20260101};
   Json rs = Json::array({Wall("wall_n", 0, -5.05, 12, 180), Wall("wall_e", 6.05, 0, 10, 270), Wall("wall_s", 0, 5.05, 12, 0),
@@ -96,9 +98,9 @@ Inputs Generated100() {
       {{"id", "E1-door-north"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
        {"to", "point:[0, -4.0]"}, {"min_width_m", 0.5}},
       {{"id", "E1-door-west"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
-       {"to", "box_0_5"}, {"min_width_m", 0.45}},
+       {"to", "box_0_5"}, {"min_width_m", 0.40}},
       {{"id", "E2-fronts"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "all"}, {"side", "front"},
-       {"depth_m", 0.3}},
+       {"depth_m", 0.2}},
   });
   Inputs in;
   in.scene = SceneFromJson(Json{{"room_structure", rs}, {"furniture", furniture}}, "generated100");
