@@ -64,7 +64,15 @@ std::string XmlEscape(const std::string& s) {
   return o;
 }
 
-const char* kColors[] = {"#9e9e9e", "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
+// One colour per series name, the same in every plot.
+std::string SeriesColor(const std::string& name, size_t index) {
+  if (name == "input") return "#9e9e9e";
+  if (name == "solver") return "#1f77b4";
+  if (name == "repair") return "#ff7f0e";
+  if (name == "repair-llm") return "#2ca02c";
+  const char* more[] = {"#d62728", "#9467bd", "#8c564b", "#e377c2"};
+  return more[index % 4];
+}
 
 // A grouped bar chart: one group per category, one bar per series.
 std::string BarChartSvg(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
@@ -122,7 +130,7 @@ std::string BarChartSvg(const std::string& title, const std::string& y_label, co
       double v = ci < series[si].second.size() ? series[si].second[ci] : 0;
       double y = Y(v), y0 = Y(log_y ? ymin : 0.0);
       s << "<rect x=\"" << gx + si * bar_w << "\" y=\"" << std::min(y, y0) << "\" width=\"" << bar_w - 2 << "\" height=\""
-        << std::fabs(y0 - y) << "\" fill=\"" << kColors[si % 6] << "\"><title>" << XmlEscape(series[si].first) << ", "
+        << std::fabs(y0 - y) << "\" fill=\"" << SeriesColor(series[si].first, si) << "\"><title>" << XmlEscape(series[si].first) << ", "
         << XmlEscape(categories[ci]) << ": " << (value_format == "%" ? Pct(v / 100.0) : Fmt(v, 3) + " s")
         << "</title></rect>\n";
     }
@@ -135,7 +143,7 @@ std::string BarChartSvg(const std::string& title, const std::string& y_label, co
   // Legend.
   double lx = left;
   for (size_t si = 0; si < series.size(); ++si) {
-    s << "<rect x=\"" << lx << "\" y=\"28\" width=\"10\" height=\"10\" fill=\"" << kColors[si % 6] << "\"/>";
+    s << "<rect x=\"" << lx << "\" y=\"28\" width=\"10\" height=\"10\" fill=\"" << SeriesColor(series[si].first, si) << "\"/>";
     s << "<text x=\"" << lx + 14 << "\" y=\"37\">" << XmlEscape(series[si].first) << "</text>\n";
     lx += 24 + 7.0 * series[si].first.size();
   }
