@@ -1,5 +1,9 @@
 // f2s solve SCENE CONSTRAINTS -o solved.json [--report r.json] [--seed N]
-//   [--threads N] [--time-limit S] [--trace trace.csv]
+//   [--threads N] [--time-limit S] [--trace trace.csv] [--on-interrupt save|discard]
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <iostream>
 #include <sstream>
 
@@ -36,6 +40,44 @@ std::string TraceCsv(const SolveResult& r) {
   return s.str();
 }
 
+// Ctrl-C and SIGTERM during a solve: the first asks the solver to stop at
+// its next time-limit check (SolveOptions::cancel); a second one, for a user
+// who will not wait, ends the process at once (nothing is written).
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void OnInterrupt(int) {
+  if (g_interrupted.exchange(true)) _exit(130);
+  static const char kMsg[] = "\nf2s solve: interrupted; stopping at the next check (again to quit now)\n";
+  ssize_t ignored = write(STDERR_FILENO, kMsg, sizeof(kMsg) - 1);
+  (void)ignored;
+}
+
+// Installs OnInterrupt for SIGINT and SIGTERM for its lifetime.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    g_interrupted = false;
+    struct sigaction sa {};
+    sa.sa_handler = OnInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~InterruptScope() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+constexpr int kExitInterrupted = 130;  // 128 + SIGINT, the shell's code for Ctrl-C
+
 }  // namespace
 
 Json SolveReport(const SolveResult& r, const std::string& scene, const std::string& constraints) {
@@ -58,6 +100,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     double time_limit = 30;
     bool quiet = false;
     bool no_implicit = false;
+    std::string on_interrupt = "discard";
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scene", o->scene, "scene file")->required();
@@ -71,6 +114,10 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--html", o->html, "self-contained HTML report: plans before/after, constraints by tier, convergence");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
   cmd->add_flag("--no-implicit", o->no_implicit, "do not add the T1 constraints a file leaves out");
+  cmd->add_option("--on-interrupt", o->on_interrupt,
+                  "on SIGINT/SIGTERM: save the best layout so far (exit 0, or 1 if T1 is not met) or discard it "
+                  "(nothing written, exit 130); default discard")
+      ->check(CLI::IsMember({"save", "discard"}));
   cmd->callback([=]() {
     Inputs in = LoadInputs(o->scene, o->constraints, !o->no_implicit);
     SolveOptions so;
@@ -78,7 +125,23 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     so.time_limit_s = o->time_limit;
     so.verbose = !o->quiet;
     so.threads = o->threads;
+    so.cancel = &g_interrupted;
+    // Loading is not interruptible (the default action ends it); the solve
+    // and the writes are. A second signal during the writes ends the process
+    // between or inside them: each file is then whole or absent.
+    InterruptScope scope;
+    if (!o->quiet)
+      std::cerr << "f2s solve: " << in.scene.furniture.size() << " items, " << in.constraints->constraints.size()
+                << " constraints, at most " << Fmt(o->time_limit, 1) << " s (Ctrl-C stops"
+                << (o->on_interrupt == "save" ? " and saves the best layout so far)" : "; nothing is written)") << "\n";
     SolveResult r = SolveLayout(in.scene, in.room, *in.constraints, so);
+    const bool interrupted = g_interrupted.load();
+    if (interrupted && o->on_interrupt == "discard") {
+      std::cerr << "f2s solve: interrupted after " << Fmt(r.time_s, 3)
+                << " s; nothing written (--on-interrupt save keeps the best layout so far)\n";
+      *exit_code = kExitInterrupted;
+      return;
+    }
     r.scene.description = Description(r.after, *in.constraints);
     WriteScene(r.scene, o->out);
     if (!o->report.empty()) WriteFileAtomically(o->report, SolveReport(r, o->scene, o->constraints).dump(1) + "\n");
@@ -90,7 +153,8 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
       PrintTierSummary(r.before, std::cerr);
       std::cerr << "after  ";
       PrintTierSummary(r.after, std::cerr);
-      std::cerr << "solved in " << Fmt(r.time_s, 3) << " s (" << r.restarts_used << " restarts)" << (r.timed_out ? ", time limit reached" : "") << "\n";
+      std::cerr << "solved in " << Fmt(r.time_s, 3) << " s (" << r.restarts_used << " restarts)"
+                << (interrupted ? ", interrupted: best layout so far saved" : r.timed_out ? ", time limit reached" : "") << "\n";
     }
     *exit_code = r.after.t1_all_pass() ? kExitOk : kExitUnmet;
   });

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 
@@ -269,6 +270,40 @@ Item ParseItem(const JsonView& v) {
   return it;
 }
 
+// The first non-finite number in `j`, depth first: its JSON pointer in
+// `*where` and its value in `*value`. nlohmann would write it as `null`.
+bool FindNonFinite(const Json& j, const std::string& pointer, std::string* where, double* value) {
+  if (j.is_number_float()) {
+    double v = j.get<double>();
+    if (std::isfinite(v)) return false;
+    *where = pointer;
+    *value = v;
+    return true;
+  }
+  if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i)
+      if (FindNonFinite(j[i], pointer + "/" + std::to_string(i), where, value)) return true;
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (FindNonFinite(it.value(), pointer + "/" + EscapePointerToken(it.key()), where, value)) return true;
+  }
+  return false;
+}
+
+// "item \"desk\"" for /furniture/3/..., "structure element \"wall_n\"" for
+// /room_structure/1/..., else the top-level key.
+std::string OwnerOf(const Scene& scene, const std::string& pointer) {
+  auto index_after = [&](const std::string& prefix) -> long {
+    if (pointer.rfind(prefix, 0) != 0) return -1;
+    return std::strtol(pointer.c_str() + prefix.size(), nullptr, 10);
+  };
+  long i = index_after("/furniture/");
+  if (i >= 0 && size_t(i) < scene.furniture.size()) return "item \"" + scene.furniture[i].name + "\"";
+  i = index_after("/room_structure/");
+  if (i >= 0 && size_t(i) < scene.structure.size()) return "structure element \"" + scene.structure[i].name + "\"";
+  return "\"" + pointer.substr(1, pointer.find('/', 1) - 1) + "\"";
+}
+
 }  // namespace
 
 double NormalizeBearingForOutput(double f) {
@@ -372,6 +407,14 @@ Json SceneToJson(const Scene& scene) {
   }
   j["furniture"] = fs;
   if (!scene.zones.is_null()) j["zones"] = scene.zones;
+  // A NaN or an infinity is never written (JSON has neither; nlohmann would
+  // write null, which no reader takes for a coordinate).
+  std::string where;
+  double bad = 0;
+  if (FindNonFinite(j, "", &where, &bad))
+    throw InputError("", where,
+                     OwnerOf(scene, where) + " has a non-finite value (" + (std::isnan(bad) ? "nan" : bad > 0 ? "inf" : "-inf") +
+                         "); the scene is not written");
   return j;
 }
 
@@ -396,7 +439,14 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
 }
 
 void WriteScene(const Scene& scene, const std::string& path) {
-  WriteFileAtomically(path, SceneToJson(scene).dump(2) + "\n");
+  Json j;
+  try {
+    j = SceneToJson(scene);
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(path, e.pointer(), e.detail());  // name the file that was not written
+  }
+  WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace f2s

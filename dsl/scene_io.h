@@ -13,6 +13,9 @@ Scene SceneFromJson(const Json& j, const std::string& file);
 Json SceneToJson(const Scene& scene);
 Scene LoadScene(const std::string& path);
 // Whole or nothing: written to a temporary file beside `path`, then renamed.
+// SceneToJson and WriteScene refuse a NaN or an infinity anywhere in the
+// scene (InputError naming the item and the JSON pointer; WriteScene also
+// the file), so no reader ever meets a `null` coordinate.
 void WriteScene(const Scene& scene, const std::string& path);
 
 // Shared with every writer of output files.
