@@ -273,6 +273,21 @@ TEST(Design, PauseThenResumeFromTheEditedStructure) {
   BindToScene(LoadConstraints(out + "/constraints.json"), LoadScene(out + "/solved.json"));
 }
 
+TEST(Design, SeparateRoomDescription) {
+  TempDir dir;
+  WriteText(dir / "room.md", "A plain 5 by 4 metre room, ceiling 2.5 m, the door on the south wall (marker: quince).\n");
+  FakeOpenAiServer server(json::array({ShellAnswer(), OpeningsAnswer()}));
+  CmdResult r = F2s(dir, Env(server), DesignArgs(dir / "out", "--room " + (dir / "room.md") + " --pause"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto requests = server.Requests();
+  ASSERT_EQ(requests.size(), 2u);
+  for (const auto& q : requests) {
+    EXPECT_NE(std::string(q["raw"]).find("quince"), std::string::npos);
+    EXPECT_EQ(std::string(q["raw"]).find("nightstand"), std::string::npos);  // the brief is not the room description
+  }
+  EXPECT_NE(r.out.find("--room " + (dir / "room.md") + " --resume"), std::string::npos) << r.out;
+}
+
 TEST(Design, ConstraintsFailureKeepsTheEarlierFilesAndExitsTwo) {
   json bad = ConstraintsJson();
   bad["constraints"][0]["kind"] = "levitate";
