@@ -12,6 +12,7 @@ constexpr int kExitBadInput = 2;
 
 void RegisterValidate(CLI::App& app, int* exit_code);
 void RegisterCheck(CLI::App& app, int* exit_code);
+void RegisterTool(CLI::App& app, int* exit_code);
 void RegisterSolve(CLI::App& app, int* exit_code);
 void RegisterParse(CLI::App& app, int* exit_code);
 void RegisterRender(CLI::App& app, int* exit_code);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   RegisterValidate(app, &exit_code);
   RegisterCheck(app, &exit_code);
+  RegisterTool(app, &exit_code);
   RegisterSolve(app, &exit_code);
   RegisterParse(app, &exit_code);
   RegisterRender(app, &exit_code);
