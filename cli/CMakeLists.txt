@@ -14,3 +14,5 @@ target_link_libraries(f2s PRIVATE f2s_repair)
 # design (issue 7): f2s design, brief -> room -> draft -> constraints -> solve -> judges -> reports
 target_sources(f2s PRIVATE design_command.cc)
 target_link_libraries(f2s PRIVATE f2s_design)
+# tool: the paper's evaluation tools on the exact geometry
+target_sources(f2s PRIVATE tool_command.cc)
