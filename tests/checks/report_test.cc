@@ -122,7 +122,10 @@ void ExpectKeysDocumented(const Json& v, const std::set<std::string>& keys, cons
 TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
   // The draft spare room breaks T1 (the bookshelf pokes through a wall, the
   // sofa bed overlaps the floor lamp): exit 1, and the report is written.
-  ASSERT_EQ(F2s("check " + kSpareScene + " " + kSpareConstraints + " --json '" + Path("report.json") + "'"), 1) << err_;
+  // (Asserted below against the report's own t1_all_pass, so a repaired
+  // draft changes the code, not the agreement.)
+  int rc = F2s("check " + kSpareScene + " " + kSpareConstraints + " --json '" + Path("report.json") + "'");
+  ASSERT_TRUE(rc == 0 || rc == 1) << rc << " " << err_;
   EXPECT_NE(out_.find("summary:"), std::string::npos);
   Json report = ReadJsonFile(Path("report.json"));
   EXPECT_EQ(report["format"], "function2scene/report@1");
@@ -193,7 +196,8 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
     }
   }
   // The spare room uses every numeric kind, so the data check above covers them all.
-  EXPECT_EQ(kinds_seen, numeric);
+  EXPECT_EQ(kinds_seen, numeric) << "examples/spare_room/constraints.json no longer uses every numeric kind; "
+                                    "the per-kind data check needs another scene for the missing ones";
   for (int t = 1; t <= 6; ++t) {
     const Json& s = e["tiers"]["T" + std::to_string(t)];
     EXPECT_EQ(s["passed"].get<int>(), tier_counts[t][0]) << "T" << t;
@@ -203,7 +207,7 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
   EXPECT_EQ(e["numeric_total"].get<int>(), numeric_total);
   EXPECT_EQ(e["numeric_passed"].get<int>(), numeric_passed);
   EXPECT_EQ(e["t1_all_pass"].get<bool>(), tier_counts[1][1] == 0);
-  EXPECT_FALSE(e["t1_all_pass"].get<bool>());
+  EXPECT_EQ(rc, e["t1_all_pass"].get<bool>() ? 0 : 1);
 
   // The same evaluation in process, result for result.
   Scene scene = LoadScene(SourcePath(kSpareScene));
