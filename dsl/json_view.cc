@@ -191,7 +191,9 @@ Json ParseJsonText(const std::string& text, const std::string& file_label) {
       else if (c == '[' || c == '{') max_depth = std::max(max_depth, ++depth);
       else if (c == ']' || c == '}') --depth;
     }
-    if (max_depth > 64) throw InputError(file_label, "", "JSON nested " + std::to_string(max_depth) + " levels deep (at most 64 accepted)");
+    if (max_depth > kMaxJsonNesting)
+      throw InputError(file_label, "", "JSON nested " + std::to_string(max_depth) + " levels deep (at most " +
+                                           std::to_string(kMaxJsonNesting) + " accepted)");
     return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(file_label, "", DescribeParseError(text, e));

@@ -63,6 +63,10 @@ class JsonView {
 std::string EscapePointerToken(const std::string& token);
 std::string JoinQuoted(const std::vector<std::string>& values);
 
+// Deepest nesting of arrays and objects ParseJsonText accepts (deeper text
+// is refused before nlohmann's parser sees it).
+constexpr int kMaxJsonNesting = 64;
+
 // Reads and parses a JSON file; parse errors name the byte offset and line.
 Json ReadJsonFile(const std::string& path);
 // Parses JSON text (used for LLM answers and tests).

@@ -1,5 +1,6 @@
 #include "llm/json_extract.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace f2s::llm {
@@ -45,11 +46,14 @@ std::vector<std::string> FencedBlocks(const std::string& s) {
 }
 
 // The balanced {...} starting at `open` (which holds '{'), or "" when the
-// text ends first. Strings are skipped with their escapes.
-std::string BalancedObject(const std::string& s, size_t open) {
+// text ends first or `*budget` characters have been scanned. Strings are
+// skipped with their escapes.
+std::string BalancedObject(const std::string& s, size_t open, size_t* budget) {
   int depth = 0;
   bool in_string = false, escape = false;
   for (size_t i = open; i < s.size(); ++i) {
+    if (*budget == 0) return "";
+    --*budget;
     char c = s[i];
     if (in_string) {
       if (escape) escape = false;
@@ -65,6 +69,67 @@ std::string BalancedObject(const std::string& s, size_t open) {
     }
   }
   return "";
+}
+
+// Every '{' of `s` in order, with the balanced object BalancedObject would
+// find there, in linear time. One scan from the start of `s` matches the
+// braces it sees outside strings with a stack: a scan started at such a brace
+// is in the same state (outside a string, no pending escape), so it closes
+// exactly where this one pops the brace. Braces this scan sees inside a
+// string (after a stray quote in prose, or in a string value) are scanned on
+// their own, within a budget of a few passes over the text. Scanning each
+// '{' on its own was quadratic: 40 KB of '{' took 100 s under ASan.
+struct Candidate {
+  size_t open = 0, close = std::string::npos;  // npos: not closed
+  int depth = 0;                               // nesting inside, itself included
+  bool in_string = false;                      // scanned on its own
+};
+
+std::vector<Candidate> Candidates(const std::string& s) {
+  std::vector<Candidate> out;
+  struct Open {
+    long candidate;  // index into out, -1 for '['
+    int inner;       // deepest nesting closed inside so far
+  };
+  std::vector<Open> stack;
+  bool in_string = false, escape = false;
+  for (size_t i = 0; i < s.size(); ++i) {
+    char c = s[i];
+    if (in_string) {
+      if (c == '{') {
+        Candidate cand;
+        cand.open = i;
+        cand.in_string = true;
+        out.push_back(cand);
+      }
+      if (escape) escape = false;
+      else if (c == '\\') escape = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      long index = -1;
+      if (c == '{') {
+        Candidate cand;
+        cand.open = i;
+        out.push_back(cand);
+        index = long(out.size()) - 1;
+      }
+      stack.push_back({index, 0});
+    } else if ((c == '}' || c == ']') && !stack.empty()) {
+      Open o = stack.back();
+      stack.pop_back();
+      int depth = o.inner + 1;
+      if (o.candidate >= 0) {
+        out[o.candidate].close = i;
+        out[o.candidate].depth = depth;
+      }
+      if (!stack.empty()) stack.back().inner = std::max(stack.back().inner, depth);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -112,8 +177,23 @@ bool ExtractJsonText(const std::string& answer, std::string* json_text, std::str
   // Balanced objects from the left; a candidate that fails to parse (prose
   // with a stray brace) moves the search to the next '{'.
   bool any_object = false;
-  for (size_t open = s.find('{'); open != std::string::npos; open = s.find('{', open + 1)) {
-    std::string obj = BalancedObject(s, open);
+  size_t budget = 8 * s.size() + (size_t(1) << 20);
+  for (const Candidate& c : Candidates(s)) {
+    std::string obj;
+    if (c.in_string) {
+      obj = BalancedObject(s, c.open, &budget);
+    } else if (c.close != std::string::npos) {
+      if (c.depth > kMaxJsonNesting) {
+        // ParseJsonText would refuse it after reading it all; so would every
+        // object around it, which is what made this loop quadratic.
+        any_object = true;
+        if (first_error.empty())
+          first_error = "JSON nested " + std::to_string(c.depth) + " levels deep (at most " +
+                        std::to_string(kMaxJsonNesting) + " accepted)";
+        continue;
+      }
+      obj = s.substr(c.open, c.close - c.open + 1);
+    }
     if (obj.empty()) continue;
     any_object = true;
     if (attempt(obj)) return true;
