@@ -14,24 +14,11 @@
 #include "dsl/scene_io.h"
 #include "render/html_report.h"
 #include "solver/layout_solver.h"
+#include "solver/solve_report.h"
 
 namespace f2s::cli {
 
 namespace {
-
-std::string Description(const Evaluation& e, const ConstraintSet& set) {
-  // The paper's `description`: the constraints the scene satisfies, as text.
-  std::ostringstream s;
-  s << "Solved by f2s: " << e.numeric_passed() << "/" << e.numeric_total() << " numeric checks pass";
-  s << (e.t1_all_pass() ? "; every T1 constraint holds in every mode." : "; some T1 constraint still fails.");
-  for (const auto& c : set.constraints) {
-    bool all = true, any = false;
-    for (const auto& r : e.results)
-      if (r.id == c.id && r.status != CheckStatus::kSkipped) { any = true; all = all && r.pass(); }
-    if (any && all && !c.rule.empty()) s << " " << c.criterion << " RULE: " << c.rule << ".";
-  }
-  return s.str();
-}
 
 std::string TraceCsv(const SolveResult& r) {
   std::ostringstream s;
@@ -79,17 +66,6 @@ class InterruptScope {
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT, the shell's code for Ctrl-C
 
 }  // namespace
-
-Json SolveReport(const SolveResult& r, const std::string& scene, const std::string& constraints) {
-  Json tiers = Json::array();
-  for (const auto& t : r.tiers)
-    tiers.push_back({{"tier", t.tier}, {"terms", t.terms}, {"iterations", t.iterations},
-                     {"residual_evaluations", t.residual_evaluations}, {"cost_before", t.cost_before},
-                     {"cost_after", t.cost_after}, {"time_s", t.time_s}, {"accepted", t.accepted}});
-  return {{"format", "function2scene/report@1"}, {"scene", scene}, {"constraints", constraints},
-          {"method", "solver"}, {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers},
-          {"time_s", r.time_s}, {"restarts", r.restarts_used}, {"timed_out", r.timed_out}};
-}
 
 void RegisterSolve(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand("solve", "Optimize a layout tier by tier (Ceres) and verify it with exact checks");
@@ -142,9 +118,9 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
       *exit_code = kExitInterrupted;
       return;
     }
-    r.scene.description = Description(r.after, *in.constraints);
+    r.scene.description = SolvedSceneDescription(r.after, *in.constraints);
     WriteScene(r.scene, o->out);
-    if (!o->report.empty()) WriteFileAtomically(o->report, SolveReport(r, o->scene, o->constraints).dump(1) + "\n");
+    if (!o->report.empty()) WriteFileAtomically(o->report, SolveReportJson(r, o->scene, o->constraints).dump(1) + "\n");
     if (!o->trace.empty()) WriteFileAtomically(o->trace, TraceCsv(r));
     if (!o->html.empty()) render::WriteSolveReportHtml(o->html, in.scene, in.room, *in.constraints, r, {"", o->scene, o->constraints});
     if (!o->quiet) {

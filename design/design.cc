@@ -1,5 +1,7 @@
 #include "design/design.h"
 
+#include "solver/solve_report.h"
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -55,21 +57,6 @@ llm::Usage Minus(const llm::Usage& after, const llm::Usage& before) {
   d.completion_tokens = after.completion_tokens - before.completion_tokens;
   d.usage_missing = after.usage_missing && !before.usage_missing;
   return d;
-}
-
-// The paper's `description` of a solved scene: the constraints it satisfies
-// (as `f2s solve` writes it).
-std::string Description(const Evaluation& e, const ConstraintSet& set) {
-  std::ostringstream s;
-  s << "Solved by f2s: " << e.numeric_passed() << "/" << e.numeric_total() << " numeric checks pass";
-  s << (e.t1_all_pass() ? "; every T1 constraint holds in every mode." : "; some T1 constraint still fails.");
-  for (const auto& c : set.constraints) {
-    bool all = true, any = false;
-    for (const auto& r : e.results)
-      if (r.id == c.id && r.status != CheckStatus::kSkipped) { any = true; all = all && r.pass(); }
-    if (any && all && !c.rule.empty()) s << " " << c.criterion << " RULE: " << c.rule << ".";
-  }
-  return s.str();
 }
 
 // Runs the steps, each with its name for errors and its share of the usage.
@@ -187,19 +174,9 @@ Json DesignJudgement::ToJson() const {
   return j;
 }
 
-Json SolveReportJson(const SolveResult& r, const std::string& scene, const std::string& constraints) {
-  Json tiers = Json::array();
-  for (const auto& t : r.tiers)
-    tiers.push_back({{"tier", t.tier}, {"terms", t.terms}, {"iterations", t.iterations},
-                     {"residual_evaluations", t.residual_evaluations}, {"cost_before", t.cost_before},
-                     {"cost_after", t.cost_after}, {"time_s", t.time_s}, {"accepted", t.accepted}});
-  return {{"format", "function2scene/report@1"}, {"scene", scene}, {"constraints", constraints},
-          {"method", "solver"}, {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers},
-          {"time_s", r.time_s}, {"restarts", r.restarts_used}, {"timed_out", r.timed_out}};
-}
 
 Json DesignReport(const DesignResult& r, const llm::LlmClient& client, const DesignOptions& o) {
-  Json j = r.solve ? SolveReportJson(*r.solve, FileName(r.files.draft), FileName(r.files.constraints)) : Json::object();
+  Json j = r.solve ? f2s::SolveReportJson(*r.solve, FileName(r.files.draft), FileName(r.files.constraints)) : Json::object();
   Json judges = Json::array();
   int passed = 0, failed = 0, skipped = 0, errors = 0;
   for (const auto& d : r.judges) {
@@ -371,7 +348,7 @@ DesignResult RunDesign(llm::LlmClient& client, const DesignOptions& o) {
     p.Log("solving: " + std::to_string(draft.furniture.size()) + " items, " + std::to_string(set.constraints.size()) +
           " constraints (implicit T1 included), at most " + Fmt(o.time_limit_s, 1) + " s");
     SolveResult r = SolveLayout(draft, room, set, so);
-    r.scene.description = Description(r.after, set);
+    r.scene.description = SolvedSceneDescription(r.after, set);
     WriteScene(r.scene, f.solved);
     res.solve = std::move(r);
   });

@@ -120,7 +120,8 @@ struct DesignResult {
 // "design" (inputs, options, files) and "t1_all_pass", "exit_code".
 Json DesignReport(const DesignResult& r, const llm::LlmClient& client, const DesignOptions& options);
 // The solve report's fields for one SolveResult (function2scene/report@1).
-Json SolveReportJson(const SolveResult& r, const std::string& scene, const std::string& constraints);
+
+
 
 // Runs the pipeline; `client` must be configured. Throws DesignError when a
 // step fails (judge failures excepted: see `exit_code`).
