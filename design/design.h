@@ -119,7 +119,6 @@ struct DesignResult {
 // "judges", "judges_summary", "llm" (usage total, per step, model, endpoint),
 // "design" (inputs, options, files) and "t1_all_pass", "exit_code".
 Json DesignReport(const DesignResult& r, const llm::LlmClient& client, const DesignOptions& options);
-// The solve report's fields for one SolveResult (function2scene/report@1).
 
 
 
