@@ -180,7 +180,9 @@ RepairResult RepairLayout(const Scene& input, const RoomModel& room, const Const
           for (size_t k = 0; k < satisfied.size();) {
             const Satisfied& s = satisfied[k];
             const Constraint& sc = set.constraints[s.constraint];
-            bool higher = opt.protect == RepairProtect::kEarlier ? s.rank < rank || sc.id == c.id : sc.tier < c.tier;
+            // The constraint itself in its other modes counts too: a move
+            // that trades one mode for another does not resolve it.
+            bool higher = sc.id == c.id || (opt.protect == RepairProtect::kEarlier ? s.rank < rank : sc.tier < c.tier);
             if (!higher || std::find(changed.begin(), changed.end(), s.mode->id) == changed.end()) {
               ++k;
               continue;

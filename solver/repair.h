@@ -19,8 +19,11 @@
 //
 // "Higher priority" is a lower tier number (the paper's Table 1 and the
 // project's brief); RepairOptions::protect can widen it to every constraint
-// processed earlier. Judged kinds (llm_check, vlm_check) have no exact check
-// and are reported as not checked here.
+// processed earlier. Either way a move for one mode of a constraint may not
+// break the same constraint in a mode where it holds (that trades the
+// violation, it does not resolve it). Only violations the move introduces
+// count. Judged kinds (llm_check, vlm_check) have no exact check and are
+// reported as not checked here.
 #include <string>
 #include <vector>
 

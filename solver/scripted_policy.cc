@@ -120,6 +120,15 @@ class ScriptedPolicy : public RepairPolicy {
 
   std::optional<RepairMove> Propose(const RepairRequest& req, std::string* why) override {
     const std::string& k = req.constraint.kind;
+    // What every candidate is judged against: the set's containment and
+    // overlap margins; wall items slide along their wall except in the
+    // actions that snap them onto one.
+    inside_margin_ = overlap_margin_ = 0;
+    for (const auto& c : req.ctx.set.constraints) {
+      if (c.kind == "inside_room" && c.HasNum("margin_m")) inside_margin_ = std::max(inside_margin_, c.Num("margin_m"));
+      if (c.kind == "no_overlap" && c.HasNum("margin_m")) overlap_margin_ = std::max(overlap_margin_, c.Num("margin_m"));
+    }
+    slide_wall_items_ = !(k == "supported" || k == "against_wall" || k == "inside_room");
     std::vector<Candidate> cands;
     std::string none;  // why there is no action
     const CheckContext& ctx = req.ctx;
@@ -205,6 +214,8 @@ class ScriptedPolicy : public RepairPolicy {
 
  private:
   ScriptedPolicyOptions opt_;
+  double inside_margin_ = 0, overlap_margin_ = 0;
+  bool slide_wall_items_ = true;
 
   // --- shared pieces -------------------------------------------------------
 
@@ -239,6 +250,8 @@ class ScriptedPolicy : public RepairPolicy {
     b.pose.x += d.x();
     b.pose.z += d.y();
     b.pose.phi -= DegToRad(rotate);
+    b.half_w += inside_margin_;
+    b.half_d += inside_margin_;
     return BoxOutsideDepth(b, ctx.room.floor) <= kContactTolerance;
   }
 
@@ -262,14 +275,21 @@ class ScriptedPolicy : public RepairPolicy {
         if (c.kind == "no_overlap")
           for (const auto& [p, q] : c.allow_pairs) allowed = allowed || (p == ni && q == no) || (p == no && q == ni);
       if (allowed) continue;
-      if (BoxBoxPenetration(b, o.box) > kContactTolerance) return false;
+      if (BoxBoxPenetration(b, o.box) + overlap_margin_ > kContactTolerance) return false;
     }
     return true;
   }
 
-  Candidate Make(const CheckContext& ctx, int i, const Vec2& d, const std::string& why, double rotate = 0) const {
+  Candidate Make(const CheckContext& ctx, int i, const Vec2& d_in, const std::string& why, double rotate = 0) const {
     Candidate c;
     c.item = i;
+    Vec2 d = d_in;
+    // A wall-mounted item stays on its wall: only the component along it.
+    if (slide_wall_items_ && i >= 0 && ctx.scene.furniture[i].placement.kind == PlacementKind::kWall) {
+      const ItemGeom& g = ctx.layout.items[i];
+      int wi = ctx.room.NearestWall(g.box.pose.ToWorld(0.0, -g.box.half_d));
+      if (wi >= 0) d = d.dot(ctx.room.walls[wi].u_axis) * ctx.room.walls[wi].u_axis;
+    }
     c.d = d;
     c.rotate = rotate;
     c.why = why;
@@ -336,13 +356,18 @@ class ScriptedPolicy : public RepairPolicy {
     double f = ctx.layout.items[i].facing;
     double d = WrapSigned(bearing - f);
     if (it.orientation == Orientation::kAxial && std::fabs(d) > 90.0) d = WrapSigned(d + 180.0);
-    // A quarter turn from the current facing when one is within tolerance: rooms are rectilinear.
+    // The smallest quarter turn that is within tolerance, when there is
+    // one: rooms are rectilinear, and a square item stays square to the walls.
     double best = d;
-    for (int q = -2; q <= 2; ++q) {
+    bool quarter = false;
+    for (int q : {1, -1, 2, -2}) {
       double rq = 90.0 * q;
       double err = std::fabs(WrapSigned(f + rq - bearing));
       if (it.orientation == Orientation::kAxial) err = std::min(err, 180.0 - err);
-      if (err <= tolerance - 1.0 && std::fabs(rq) <= std::fabs(best) + 1e-9 && std::fabs(rq) > 1e-9) best = rq;
+      if (err <= tolerance - 1.0 && (!quarter || std::fabs(rq) < std::fabs(best))) {
+        best = rq;
+        quarter = true;
+      }
     }
     return std::round(best);
   }
@@ -555,14 +580,16 @@ class ScriptedPolicy : public RepairPolicy {
         return false;
       };
       std::vector<double> shifts;
-      double clr = opt_.clearance_m;
-      for (const auto& o : ctx.room.openings) {
-        if (o.wall != wi) continue;
-        shifts.push_back(o.u - 0.5 * o.width - u1 - clr);
-        shifts.push_back(o.u + 0.5 * o.width - u0 + clr);
+      // With the usual clearance, then flush (a solid span exactly as wide as the item).
+      for (double clr : {opt_.clearance_m, 0.0}) {
+        for (const auto& o : ctx.room.openings) {
+          if (o.wall != wi) continue;
+          shifts.push_back(o.u - 0.5 * o.width - u1 - clr);
+          shifts.push_back(o.u + 0.5 * o.width - u0 + clr);
+        }
+        if (u1 > 0.5 * w.length) shifts.push_back(0.5 * w.length - u1 - clr);
+        if (u0 < -0.5 * w.length) shifts.push_back(-0.5 * w.length - u0 + clr);
       }
-      if (u1 > 0.5 * w.length) shifts.push_back(0.5 * w.length - u1 - clr);
-      if (u0 < -0.5 * w.length) shifts.push_back(-0.5 * w.length - u0 + clr);
       std::sort(shifts.begin(), shifts.end(), [](double a, double b) { return std::fabs(a) < std::fabs(b); });
       std::vector<double> good, bad;
       for (double s : shifts) (conflict(s) ? bad : good).push_back(s);

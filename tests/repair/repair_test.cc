@@ -151,6 +151,30 @@ TEST(RepairLoop, FinalRecheckCoversEveryT1ConstraintInEveryMode) {
   EXPECT_EQ(r.outcomes[4].id, "near");
 }
 
+TEST(RepairLoop, AMoveForOneModeMayNotBreakTheSameConstraintInAnother) {
+  // The table has a pose of its own at night, on top of the chair; moving
+  // the chair's shared pose onto the table's day spot clears the night and
+  // breaks the day: that trades the violation, it does not resolve it.
+  Json scene = testing::SceneJson(4.0, 3.0, {{"table", 1.0, 0.0, 0.8, 0.8, 180}, {"chair", -0.9, 0.0, 0.4, 0.4, 180}});
+  scene["furniture"][0]["poses"] = {{"night", {{"location", {-1.0, 0.4, 0.0}}, {"facing", 180}}}};
+  testing::RepairCase c;
+  c.scene = SceneFromJson(scene, "t.scene.json");
+  c.room = BuildRoom(c.scene, "t.scene.json");
+  c.set = ParseConstraints(
+      testing::ConstraintsJson(Json::array({{{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"}}}),
+                               {{"modes", Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", {"table"}}}})}}),
+      "t.constraints.json");
+  BindToScene(c.set, c.scene);
+  RepairOptions opt;
+  opt.limits.max_step_m = 3.0;
+  ListPolicy policy({Move("chair", 1.9, 0.0)});
+  RepairResult r = RepairLayout(c.scene, c.room, c.set, policy, opt);
+  EXPECT_EQ(FindOutcome(r, "overlap", "day")->status, "passed");
+  EXPECT_EQ(FindOutcome(r, "overlap", "night")->status, "skipped");
+  EXPECT_NE(FindOutcome(r, "overlap", "night")->note.find("overlap (day)"), std::string::npos);
+  EXPECT_DOUBLE_EQ(r.scene.FindItem("chair")->location.x(), -0.9);
+}
+
 TEST(RepairLoop, CapsPerConstraintAndInAll) {
   auto c = MakeRepairCase(4.0, 3.0,
                           {{"big", 0.0, 0.0, 1.2, 1.0, 180}, {"small", 0.5, 0.0, 0.4, 0.4, 180}, {"other", -1.5, -1.0, 0.4, 0.4, 180},
