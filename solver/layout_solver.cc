@@ -249,6 +249,17 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     TierRecord total;
     total.tier = tier;
     int stalled = 0;
+    // The best pass of the stage, not the last: a later pass can trade an
+    // earlier tier back (a path re-planned through a gap that closes).
+    Scene stage_best = best;
+    Evaluation stage_best_eval = best_eval;
+    auto keep_if_better = [&] {
+      TierScore a = TierScore::Of(cur_eval), b = TierScore::Of(stage_best_eval);
+      if (a.BetterThan(b, tier) || (!b.BetterThan(a, tier) && a.BetterThan(b))) {
+        stage_best = cur;
+        stage_best_eval = cur_eval;
+      }
+    };
     for (int outer = 0; outer < opt.outer_iterations && !s.OutOfTime(); ++outer) {
       TierRecord rec = s.SolveOnce(&cur, tier, outer, tier == 1 ? 200 : 100);
       // Soft terms may have bent T1 by millimetres: restore it with a T1-only
@@ -273,6 +284,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
               log("    " + std::string(cur_eval.results[k].fail() ? "now fails: " : "now passes: ") + cur_eval.results[k].id + " (" +
                   cur_eval.results[k].mode + ") " + cur_eval.results[k].detail);
       }
+      keep_if_better();
       bool done = true;
       for (int t = 1; t <= tier; ++t) done = done && cur_eval.tiers[t].failed == 0;
       if (done) break;
@@ -281,6 +293,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       if (stalled >= 2) break;
       s.UpdateMultipliers(cur_eval, tier + 1);
     }
+    cur = stage_best;
+    cur_eval = stage_best_eval;
     // T1 that is still broken: jittered restarts of its offenders.
     if (tier == 1) {
       for (int k = 0; k < opt.restarts && cur_eval.tiers[1].failed > 0 && !s.OutOfTime(); ++k) {
@@ -331,8 +345,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // result does not depend on the thread count.
   int batch = std::max(1, opt.search_batch);
   // Rounds continue while they pay: up to search_rounds without an accepted
-  // move in a row, and never past half the time that is left.
-  double search_deadline = Seconds(s.start) + 0.5 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  // move in a row, and never past 85% of the time that is left (the rest is
+  // for rounding, the last polish and the final report's checks).
+  double search_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
   for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
                                 Seconds(s.start) < search_deadline;
        ++round) {

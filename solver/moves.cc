@@ -4,47 +4,11 @@
 #include <cmath>
 #include <set>
 
-#include "geometry/sat.h"
+#include "solver/move_util.h"
+#include "solver/targeted_moves.h"
 
 namespace f2s {
 
-namespace {
-
-// Draws from the engine's raw output so that the same seed gives the same
-// moves with any standard library.
-double Uniform(std::mt19937* rng, double lo, double hi) {
-  return lo + (hi - lo) * (double((*rng)()) / 4294967296.0);
-}
-int UniformInt(std::mt19937* rng, int n) { return int((*rng)() % uint32_t(n)); }
-
-void Shift(Item* it, double dx, double dz) {
-  it->location.x() += dx;
-  it->location.z() += dz;
-  for (auto& [mode, p] : it->poses) {
-    p.location.x() += dx;
-    p.location.z() += dz;
-  }
-}
-
-// Does item i fit at (p, facing) without leaving the floor or touching
-// another floor obstacle (5 cm kept)?
-bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing) {
-  const Item& it = scene.furniture[i];
-  Box b{PoseFromFacing(p.x(), p.y(), facing), 0.5 * it.dimensions.x() + 0.05, 0.5 * it.dimensions.z() + 0.05};
-  if (BoxOutsideDepth(Box{b.pose, b.half_w - 0.05, b.half_d - 0.05}, room.floor) > 0) return false;
-  for (size_t j = 0; j < scene.furniture.size(); ++j) {
-    const Item& o = scene.furniture[j];
-    if (int(j) == i || o.placement.kind == PlacementKind::kOn || o.placement.kind == PlacementKind::kCeiling ||
-        o.category == "rug")
-      continue;
-    if (std::min(it.top(), o.top()) - std::max(it.bottom(), o.bottom()) <= 0) continue;
-    Box ob{PoseFromFacing(o.location.x(), o.location.z(), o.facing), 0.5 * o.dimensions.x(), 0.5 * o.dimensions.z()};
-    if (BoxBoxPenetration(b, ob) > 0) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
                                const Evaluation& eval, std::mt19937* rng, int max_moves) {
@@ -54,6 +18,8 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
     if (eval.tiers[t].failed > 0) tier = t;
   std::vector<Move> moves;
   if (!tier) return moves;
+  // About half the batch aimed at one failing constraint each, the rest random.
+  moves = ProposeTargetedMoves(scene, room, set, eval, tier, rng, (max_moves + 1) / 2);
   std::vector<std::string> offenders;
   std::set<std::string> against_wall;
   for (const auto& r : eval.results) {
@@ -68,11 +34,7 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
   for (const auto& name : offenders) {
     int i = scene.ItemIndex(name);
     if (i < 0) continue;
-    while (scene.furniture[i].placement.kind == PlacementKind::kOn) {
-      int p = scene.ItemIndex(scene.furniture[i].placement.parent);
-      if (p < 0 || p == i) break;
-      i = p;
-    }
+    i = RootItem(scene, i);
     const Item& it = scene.furniture[i];
     if (it.fixed || it.placement.kind == PlacementKind::kCeiling) continue;
     if (std::find(items.begin(), items.end(), i) == items.end()) items.push_back(i);
@@ -84,7 +46,6 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
     int i = items[UniformInt(rng, int(items.size()))];
     const Item& it = scene.furniture[i];
     Move m{"", scene};
-    Item& mi = m.scene.furniture[i];
     int kind = UniformInt(rng, 4);
     bool wall_item = it.placement.kind == PlacementKind::kWall || against_wall.count(it.name) ||
                      it.category == "storage" || it.category == "bed" || it.category == "desk" || it.category == "sofa";
@@ -100,12 +61,11 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
         c = w.inner_center + u * w.u_axis + (0.5 * it.dimensions.z() + 0.01) * w.normal;
         if (Fits(scene, room, i, c, w.facing)) break;
       }
-      Shift(&mi, c.x() - it.location.x(), c.y() - it.location.z());
-      mi.facing = w.facing;
+      PlaceItem(&m.scene, i, c.x(), c.y(), w.facing);
       m.description = "move " + it.name + " to wall " + w.name;
     } else if (kind == 1 && it.orientation != Orientation::kSymmetric) {
       int q = 1 + UniformInt(rng, 3);
-      mi.facing = NormalizeBearing(it.facing + 90.0 * q);
+      PlaceItem(&m.scene, i, it.location.x(), it.location.z(), it.facing + 90.0 * q);
       m.description = "turn " + it.name + " by " + std::to_string(90 * q) + " deg";
     } else if (kind == 2) {
       // Swap with an item of similar footprint on the same support.
@@ -119,11 +79,9 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
       }
       if (partners.empty()) continue;
       int j = partners[UniformInt(rng, int(partners.size()))];
-      Item& mj = m.scene.furniture[j];
-      double dx = scene.furniture[j].location.x() - it.location.x(), dz = scene.furniture[j].location.z() - it.location.z();
-      Shift(&mi, dx, dz);
-      Shift(&mj, -dx, -dz);
-      std::swap(mi.facing, mj.facing);
+      const Item& o = scene.furniture[j];
+      PlaceItem(&m.scene, i, o.location.x(), o.location.z(), o.facing);
+      PlaceItem(&m.scene, j, it.location.x(), it.location.z(), it.facing);
       m.description = "swap " + it.name + " and " + scene.furniture[j].name;
     } else {
       // A free spot (any quarter turn) if one turns up, else any spot inside.
@@ -140,21 +98,8 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
       }
       if (!ok && !inside) continue;
       if (!ok) p = any;
-      Shift(&mi, p.x() - it.location.x(), p.y() - it.location.z());
-      mi.facing = facing;
+      PlaceItem(&m.scene, i, p.x(), p.y(), facing);
       m.description = "relocate " + it.name;
-    }
-    // on: children ride along with their parent.
-    for (size_t k = 0; k < m.scene.furniture.size(); ++k) {
-      Item& child = m.scene.furniture[k];
-      if (child.placement.kind != PlacementKind::kOn || child.placement.parent != it.name) continue;
-      Pose2<double> before = PoseFromFacing(it.location.x(), it.location.z(), it.facing);
-      Pose2<double> after = PoseFromFacing(mi.location.x(), mi.location.z(), mi.facing);
-      Vec2 local = before.ToLocal(Vec2(child.location.x(), child.location.z()));
-      Vec2 c = after.ToWorld(local.x(), local.y());
-      child.location.x() = c.x();
-      child.location.z() = c.y();
-      child.facing = NormalizeBearing(child.facing + (mi.facing - it.facing));
     }
     moves.push_back(std::move(m));
   }

@@ -1,0 +1,33 @@
+#pragma once
+// Small pieces the search's move proposals share: seeded draws that do not
+// depend on the standard library, rigid shifts that carry mode poses and
+// on: children along, and a quick free-spot test.
+#include <cstdint>
+#include <random>
+
+#include "dsl/room.h"
+#include "dsl/scene.h"
+
+namespace f2s {
+
+// Draws from the engine's raw output so that the same seed gives the same
+// moves with any standard library.
+inline double Uniform(std::mt19937* rng, double lo, double hi) {
+  return lo + (hi - lo) * (double((*rng)()) / 4294967296.0);
+}
+inline int UniformInt(std::mt19937* rng, int n) { return int((*rng)() % uint32_t(n)); }
+
+// Moves item i of `scene` to (x, z, facing); its per-mode poses shift with
+// it and its on: children ride along rigidly.
+void PlaceItem(Scene* scene, int i, double x, double z, double facing);
+
+// Does item i fit at (p, facing) without leaving the floor or touching
+// another floor obstacle, `margin` kept? Items in `ignore` (indices) do not
+// count (a chair's own table, say).
+bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing, double margin = 0.05,
+          int ignore = -1);
+
+// The item an on: chain rests on (i itself when it stands on its own).
+int RootItem(const Scene& scene, int i);
+
+}  // namespace f2s

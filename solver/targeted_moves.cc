@@ -1,0 +1,207 @@
+#include "solver/targeted_moves.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "solver/move_util.h"
+
+namespace f2s {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The first item a selector list names (items only), or -1.
+int FirstItem(const Scene& scene, const Constraint& c, const std::string& key) {
+  if (!c.HasSel(key)) return -1;
+  for (const auto& s : c.Sel(key))
+    if (s.kind == SelectorKind::kItem) return scene.ItemIndex(s.name);
+  return -1;
+}
+
+bool Names(const Constraint& c, const std::string& key, const std::string& name) {
+  if (!c.HasSel(key)) return false;
+  for (const auto& s : c.Sel(key))
+    if (s.kind == SelectorKind::kItem && s.name == name) return true;
+  return false;
+}
+
+// The gap a `near` constraint asks between a and b, if one does.
+bool NearGap(const ConstraintSet& set, const std::string& a, const std::string& b, double* lo, double* hi) {
+  for (const auto& c : set.constraints)
+    if (c.kind == "near" && Names(c, "a", a) && Names(c, "b", b)) {
+      *lo = c.HasNum("min_m") ? c.Num("min_m") : 0.0;
+      *hi = c.HasNum("max_m") ? c.Num("max_m") : kInf;
+      return true;
+    }
+  return false;
+}
+bool ShouldFace(const ConstraintSet& set, const std::string& a, const std::string& b) {
+  for (const auto& c : set.constraints)
+    if (c.kind == "facing" && Names(c, "a", a) && Names(c, "b", b)) return true;
+  return false;
+}
+
+// Half the extent of item `it` at `facing` along the unit direction n.
+double HalfExtent(const Item& it, double facing, const Vec2& n) {
+  Pose2<double> p = PoseFromFacing(0, 0, facing);
+  return std::fabs(n.dot(p.right())) * 0.5 * it.dimensions.x() + std::fabs(n.dot(p.front())) * 0.5 * it.dimensions.z();
+}
+
+bool Movable(const Item& it) {
+  return !it.fixed && it.placement.kind != PlacementKind::kCeiling && it.placement.kind != PlacementKind::kWall &&
+         it.placement.kind != PlacementKind::kOn;
+}
+
+// Puts a on one side of b (random side, random spot along it) with an edge
+// gap in [lo, hi], turned toward b when `face`; only where it fits.
+bool PlaceBeside(Scene* scene, const RoomModel& room, int a, int b, double lo, double hi, bool face,
+                 std::mt19937* rng) {
+  const Item& B = scene->furniture[b];
+  const Item& A = scene->furniture[a];
+  Pose2<double> pb = PoseFromFacing(B.location.x(), B.location.z(), B.facing);
+  double g_lo = lo + 0.02, g_hi = std::isfinite(hi) ? hi - 0.02 : lo + 0.5;
+  if (g_hi < g_lo) g_lo = g_hi = std::isfinite(hi) ? 0.5 * (lo + hi) : lo;
+  for (int tries = 0; tries < 40; ++tries) {
+    int side = UniformInt(rng, 4);  // front, back, right, left of b
+    Vec2 n = side == 0 ? pb.front() : side == 1 ? Vec2(-pb.front()) : side == 2 ? pb.right() : Vec2(-pb.right());
+    Vec2 t(-n.y(), n.x());
+    double half_n = side < 2 ? 0.5 * B.dimensions.z() : 0.5 * B.dimensions.x();
+    double half_t = side < 2 ? 0.5 * B.dimensions.x() : 0.5 * B.dimensions.z();
+    double facing = face ? DirToBearing(-n) : A.facing;
+    double g = Uniform(rng, g_lo, g_hi);
+    double s = 0.8 * Uniform(rng, -half_t, half_t);
+    Vec2 p = pb.center() + (half_n + std::max(0.0, g) + HalfExtent(A, facing, n)) * n + s * t;
+    if (Fits(*scene, room, a, p, facing, 0.03, b)) {
+      PlaceItem(scene, a, p.x(), p.y(), facing);
+      return true;
+    }
+  }
+  return false;
+}
+
+// A free spot within `radius` of the item's place (any quarter turn).
+bool Nudge(Scene* scene, const RoomModel& room, int a, double radius, std::mt19937* rng) {
+  const Item& A = scene->furniture[a];
+  for (int tries = 0; tries < 40; ++tries) {
+    double r = Uniform(rng, 0.2, radius), phi = Uniform(rng, 0, 2 * kPi);
+    Vec2 p(A.location.x() + r * std::cos(phi), A.location.z() + r * std::sin(phi));
+    double facing = A.orientation == Orientation::kSymmetric ? A.facing : A.facing + 90.0 * UniformInt(rng, 4);
+    if (tries < 20) facing = A.facing;  // keep its turn first
+    if (Fits(*scene, room, a, p, facing, 0.05)) {
+      PlaceItem(scene, a, p.x(), p.y(), facing);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The items of a failing result that the move may touch (roots of on: chains).
+std::vector<int> OffenderItems(const Scene& scene, const CheckResult& r) {
+  std::vector<int> out;
+  for (const auto& name : r.offenders) {
+    int i = scene.ItemIndex(name);
+    if (i < 0) continue;
+    i = RootItem(scene, i);
+    if (Movable(scene.furniture[i]) && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
+                                       const Evaluation& eval, int tier, std::mt19937* rng, int max_moves) {
+  std::vector<const CheckResult*> failing;
+  for (const auto& r : eval.results)
+    if (r.tier == tier && r.fail()) failing.push_back(&r);
+  std::vector<Move> moves;
+  for (int attempt = 0; attempt < 4 * max_moves && int(moves.size()) < max_moves && !failing.empty(); ++attempt) {
+    const CheckResult& r = *failing[UniformInt(rng, int(failing.size()))];
+    const Constraint* c = nullptr;
+    for (const auto& k : set.constraints)
+      if (k.id == r.id) c = &k;
+    if (!c) continue;
+    Move m{"", scene};
+    std::vector<int> who = OffenderItems(scene, r);
+    bool done = false;
+    if (c->kind == "near" || c->kind == "facing" || c->kind == "cluster_coherent") {
+      int b = -1;
+      if (c->kind == "cluster_coherent") {
+        if (const Cluster* cl = set.FindCluster(c->Str("cluster"))) {
+          b = scene.ItemIndex(cl->anchor);
+          // Only the cluster's own members are brought in; foreign items between them are the nudge's.
+          who.erase(std::remove_if(who.begin(), who.end(),
+                                   [&](int i) {
+                                     const auto& ms = cl->members;
+                                     return std::find(ms.begin(), ms.end(), scene.furniture[i].name) == ms.end();
+                                   }),
+                    who.end());
+        }
+      } else {
+        b = FirstItem(scene, *c, "b");
+      }
+      if (b < 0) continue;
+      b = RootItem(scene, b);
+      who.erase(std::remove(who.begin(), who.end(), b), who.end());
+      if (who.empty()) continue;
+      const std::string& bn = scene.furniture[b].name;
+      if (c->kind == "facing" && UniformInt(rng, 2) == 0) {
+        // Turn one offender to face b where it stands.
+        int a = who[UniformInt(rng, int(who.size()))];
+        const Item& A = m.scene.furniture[a];
+        const Item& B = m.scene.furniture[b];
+        double f = DirToBearing(Vec2(B.location.x() - A.location.x(), B.location.z() - A.location.z()));
+        PlaceItem(&m.scene, a, A.location.x(), A.location.z(), f);
+        m.description = "turn " + scene.furniture[a].name + " to face " + bn;
+        done = true;
+      } else {
+        // Bring one offender, or all of them, beside b.
+        if (UniformInt(rng, 2) == 0) who = {who[UniformInt(rng, int(who.size()))]};
+        int placed = 0;
+        for (int a : who) {
+          const std::string& an = scene.furniture[a].name;
+          double lo = 0.05, hi = 0.6;
+          if (!NearGap(set, an, bn, &lo, &hi) && c->kind == "near") {
+            lo = c->HasNum("min_m") ? c->Num("min_m") : 0.0;
+            hi = c->HasNum("max_m") ? c->Num("max_m") : kInf;
+          }
+          bool face = ShouldFace(set, an, bn);
+          placed += PlaceBeside(&m.scene, room, a, b, lo, hi, face, rng);
+        }
+        if (!placed) continue;
+        m.description = (who.size() == 1 ? "bring " + scene.furniture[who[0]].name : "gather " + std::to_string(placed) + " items") +
+                        " beside " + bn + " (" + r.id + ")";
+        done = true;
+      }
+    } else if (c->kind == "aligned") {
+      int a = FirstItem(scene, *c, "a"), b = FirstItem(scene, *c, "b");
+      if (a < 0 || b < 0) continue;
+      a = RootItem(scene, a);
+      if (!Movable(scene.furniture[a])) continue;
+      const std::string rel = c->Str("relation", "parallel");
+      const Item& A = scene.furniture[a];
+      double best = A.facing, err = 1e9;
+      for (int k = 0; k < 4; ++k) {
+        if ((rel == "parallel" && k % 2) || (rel == "perpendicular" && k % 2 == 0)) continue;
+        double f = NormalizeBearing(scene.furniture[b].facing + 90.0 * k);
+        if (AngleDiffDeg(f, A.facing) < err) { err = AngleDiffDeg(f, A.facing); best = f; }
+      }
+      PlaceItem(&m.scene, a, A.location.x(), A.location.z(), best);
+      m.description = "align " + A.name + " with " + scene.furniture[b].name;
+      done = true;
+    } else if (!who.empty()) {
+      // A path's bottleneck, a clearance zone, a door or window: move one
+      // offender out of the way to a free spot nearby.
+      int a = who[UniformInt(rng, int(who.size()))];
+      if (!Nudge(&m.scene, room, a, 2.0, rng)) continue;
+      m.description = "nudge " + scene.furniture[a].name + " (" + r.id + ")";
+      done = true;
+    }
+    if (done) moves.push_back(std::move(m));
+  }
+  return moves;
+}
+
+}  // namespace f2s

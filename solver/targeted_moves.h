@@ -1,0 +1,20 @@
+#pragma once
+// solver/search, aimed moves: one failing constraint at a time, a discrete
+// change that makes it pass outright and leaves the rest to the next Ceres
+// solve — a seat set beside its table and turned to it, a coffee table
+// brought to its sofa, an outlying cluster member put next to its anchor, an
+// item turned to face or align with its partner, an item that blocks a path
+// or a clearance zone moved to a free spot nearby. Ceres alone cannot make
+// these: the partner is often behind other furniture, and the overlap
+// barrier holds the item on the wrong side.
+#include <random>
+#include <vector>
+
+#include "solver/moves.h"
+
+namespace f2s {
+
+std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
+                                       const Evaluation& eval, int tier, std::mt19937* rng, int max_moves);
+
+}  // namespace f2s
