@@ -25,6 +25,14 @@ if(F2S_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(F2S_SANITIZE OR F2S_FUZZ)
+  # Under ASan Eigen stops trusting glibc's 16-byte aligned malloc and frees
+  # with its own offset scheme, while Debian's libceres allocates with plain
+  # malloc: matrices crossing the library boundary (GradientChecker's
+  # results) were then freed at the wrong address. malloc is 16-byte aligned
+  # under ASan too, so say so.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 
 if(F2S_FUZZ)
   # Every library the targets reach is instrumented for coverage; only the

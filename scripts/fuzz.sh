@@ -12,6 +12,9 @@
 # build parallelism (default 1: the machine is shared).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Same compiler cache across clones (see scripts/build.sh).
+export CCACHE_BASEDIR="$PWD"
+export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
 
 SECONDS_PER_TARGET="${1:-60}"
 shift || true

@@ -9,6 +9,9 @@
 # F2S_JOBS sets the build and ctest parallelism (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Same compiler cache across clones (see scripts/build.sh).
+export CCACHE_BASEDIR="$PWD"
+export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
 JOBS="${F2S_JOBS:-$(nproc)}"
 BUILD=build-asan
 
@@ -19,4 +22,6 @@ cmake --build "$BUILD" -j"$JOBS"
 # detect_leaks: LeakSanitizer at exit (on by default on x86_64 Linux).
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# Third-party leaks that are not ours (fontconfig's process-wide cache).
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}"
 ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" "$@"

@@ -244,7 +244,9 @@ TEST_F(ReportTest, ExitZeroWhenEveryT1Passes) {
   EXPECT_TRUE(found);
   // One mode: only its results.
   ASSERT_EQ(F2s("check " + s + " " + c + " --mode day --json '" + Path("day.json") + "'"), 0) << err_;
-  for (const auto& r : ReadJsonFile(Path("day.json"))["evaluation"]["results"]) EXPECT_EQ(r["mode"], "day");
+  // Held by name: a range-for over a member of a temporary dangles (ASan found it).
+  const Json day = ReadJsonFile(Path("day.json"));
+  for (const auto& r : day["evaluation"]["results"]) EXPECT_EQ(r["mode"], "day");
   // Without --json nothing is written; the exit code is the same.
   EXPECT_EQ(F2s("check " + s + " " + c), 0);
 }
