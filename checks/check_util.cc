@@ -149,6 +149,44 @@ PathEnd ItemAccessEnd(int item, const CheckContext& ctx, double depth) {
   return e;
 }
 
+PathEnd ItemUseSideEnd(int item, const CheckContext& ctx, double depth) {
+  int root = ctx.SupportRoot(item);
+  const Item& it = ctx.scene.furniture[root];
+  static const std::set<std::string> kFrontUse = {"sofa",  "storage", "desk",       "counter", "appliance", "stove",
+                                                  "sink",  "oven",    "instrument", "easel",   "fireplace", "screen"};
+  if (it.orientation == Orientation::kDirectional && kFrontUse.count(it.category)) return ItemAccessEnd(root, ctx, depth);
+  const Box& b = ctx.layout.items[root].box;
+  PathEnd e;
+  for (double sv : {1.0, -1.0}) {
+    double v = sv * (b.half_d + depth);
+    e.segments.emplace_back(b.pose.ToWorld(-b.half_w, v), b.pose.ToWorld(b.half_w, v));
+  }
+  for (double su : {1.0, -1.0}) {
+    double u = su * (b.half_w + depth);
+    e.segments.emplace_back(b.pose.ToWorld(u, -b.half_d), b.pose.ToWorld(u, b.half_d));
+  }
+  return e;
+}
+
+PathEnd ReachOrigin(const Constraint& c, const CheckContext& ctx, double width) {
+  PathEnd e;
+  if (c.HasSel("from")) {
+    for (const auto& s : c.Sel("from")) {
+      PathEnd one = SelectorPathEnd(s, ctx, width);
+      e.segments.insert(e.segments.end(), one.segments.begin(), one.segments.end());
+    }
+    return e;
+  }
+  const Opening* door = nullptr;
+  for (const auto& o : ctx.room.openings)
+    if (o.kind == OpeningKind::kDoor && (!door || (o.main && !door->main))) door = &o;
+  if (!door) return e;
+  Selector s;
+  s.kind = SelectorKind::kDoor;
+  s.name = door->name;
+  return SelectorPathEnd(s, ctx, width);
+}
+
 PathEnd SelectorPathEnd(const Selector& s, const CheckContext& ctx, double width) {
   double item_depth = std::max(0.3, 0.5 * width + 0.01);
   switch (s.kind) {

@@ -32,6 +32,14 @@ bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out);
 PathEnd SelectorPathEnd(const Selector& s, const CheckContext& ctx, double width);
 // The access segments of an item (front; axial: front and back; symmetric: all sides).
 PathEnd ItemAccessEnd(int item, const CheckContext& ctx, double depth);
+// The sides an item is used from, as path-end segments at `depth`: the
+// front of items used from their front (sofas, storage, desks, counters,
+// appliances...), every side of seats, beds, tables and everything else
+// (a dining chair is reached from behind, a bed from either long side).
+PathEnd ItemUseSideEnd(int item, const CheckContext& ctx, double depth);
+// The path end a `reachable` constraint starts from: its `from`, else the
+// scene's main door (the first door when none is marked), else nothing.
+PathEnd ReachOrigin(const Constraint& c, const CheckContext& ctx, double width);
 // Front-face midpoint of an item (the workflow access point).
 Vec2 ItemAccessPoint(int item, const CheckContext& ctx);
 

@@ -31,6 +31,7 @@ CheckResult CheckWindowClear(const Constraint&, const CheckContext&);
 // circulation_checks.cc
 CheckResult CheckPathClearance(const Constraint&, const CheckContext&);
 CheckResult CheckSightline(const Constraint&, const CheckContext&);
+CheckResult CheckReachable(const Constraint&, const CheckContext&);
 CheckResult CheckClearanceZone(const Constraint&, const CheckContext&);
 CheckResult CheckUseFaceOpen(const Constraint&, const CheckContext&);
 // zone_checks.cc

@@ -77,6 +77,59 @@ CheckResult CheckPathClearance(const Constraint& c, const CheckContext& ctx) {
   return r;
 }
 
+// Every target's use side reachable from the origin by a disc of the width:
+// measured is the number of targets that are not (threshold 0).
+CheckResult CheckReachable(const Constraint& c, const CheckContext& ctx) {
+  CheckResult r = BeginResult(c, ctx);
+  double w = c.Num("min_width_m");
+  PathEnd from = ReachOrigin(c, ctx, w);
+  if (from.segments.empty()) {
+    r.status = CheckStatus::kSkipped;
+    r.detail = "no door to reach the items from";
+    return r;
+  }
+  double depth = std::max(0.3, 0.5 * w + 0.01);
+  Json items = Json::array();
+  int unreachable = 0;
+  PathEnd cut_off;  // the use sides of every unreachable target
+  for (int i : TargetItems(c, "targets", ctx, "floor")) {
+    const Item& it = ctx.scene.furniture[i];
+    if (it.placement.kind != PlacementKind::kFloor || it.category == "rug" || it.category == "curtain") continue;
+    PathEnd end = ItemUseSideEnd(i, ctx, depth);
+    bool ok = ctx.Clearance().Connected(from, end, w);
+    items.push_back({{"item", it.name}, {"reachable", ok}});
+    if (!ok) {
+      ++unreachable;
+      AddOffender(&r, it.name);
+      cut_off.segments.insert(cut_off.segments.end(), end.segments.begin(), end.segments.end());
+    }
+  }
+  // What cuts them off: the items at the bottleneck of the widest way to
+  // any of them (one bisection for all), offenders too, so that moving
+  // them is tried as well as moving the targets.
+  Json blockers = Json::array();
+  if (unreachable > 0) {
+    ClearanceReport rep = ctx.Clearance().Analyze(from, cut_off, w, false);
+    for (int id : rep.bottleneck_ids)
+      if (id >= 0) {
+        AddOffender(&r, ctx.Name(id));
+        blockers.push_back(ctx.Name(id));
+      }
+  }
+  if (items.empty()) {
+    r.status = CheckStatus::kSkipped;
+    r.detail = "no floor item to reach";
+    return r;
+  }
+  FinishAtMost(&r, unreachable, 0.0, 0.0);
+  r.unit = "items";
+  r.data = {{"items", items}, {"min_width_m", w}, {"blockers", blockers}};
+  r.detail = unreachable == 0 ? "all " + std::to_string(items.size()) + " items reachable at " + Fmt(w) + " m"
+                              : std::to_string(unreachable) + " of " + std::to_string(items.size()) +
+                                    " items unreachable at " + Fmt(w) + " m";
+  return r;
+}
+
 CheckResult CheckSightline(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   Vec2 a, b;

@@ -20,6 +20,7 @@ CheckFn FindCheck(const std::string& kind) {
       {"use_face_open", CheckUseFaceOpen},
       {"path_clearance", CheckPathClearance},
       {"sightline", CheckSightline},
+      {"reachable", CheckReachable},
       {"clearance_zone", CheckClearanceZone},
       {"near", CheckNear},
       {"facing", CheckFacing},

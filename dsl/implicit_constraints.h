@@ -3,7 +3,9 @@
 // out: a constraint file that has no inside_room, no_overlap or
 // door_swing_clear constraint gets one over every item (ids "implicit-...",
 // rule text saying so). Commands add them unless told not to
-// (--no-implicit); docs/format.md lists this as an extension.
+// (--no-implicit); docs/format.md lists this as an extension. (Reachability
+// of every item, kind `reachable`, is not added: measured on the examples
+// it cost more explicit paths than it won, docs/solver.md.)
 #include "dsl/constraints.h"
 
 namespace f2s {

@@ -1,7 +1,9 @@
 #pragma once
 // The tier-violation vector and its lexicographic order: fewer failures in
 // tier 1 beats anything in later tiers, then less total violation, then tier 2...
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "checks/evaluate.h"
 
@@ -10,7 +12,16 @@ namespace f2s {
 struct TierScore {
   std::array<int, 7> failures{};
   std::array<double, 7> violation{};
-  static TierScore Of(const Evaluation& e) { return {e.failures_by_tier(), e.violation_by_tier()}; }
+  // A `reachable` result counts one failure per unreachable item: it stands
+  // for one requirement per item (each piece of furniture usable), and as a
+  // single failure the search would trade any number of cut-off items for
+  // one other constraint of its tier.
+  static TierScore Of(const Evaluation& e) {
+    TierScore s{e.failures_by_tier(), e.violation_by_tier()};
+    for (const auto& r : e.results)
+      if (r.kind == "reachable" && r.fail()) s.failures[r.tier] += std::max(0, int(std::lround(r.measured)) - 1);
+    return s;
+  }
   // Strictly better on tiers 1..max_tier.
   bool BetterThan(const TierScore& o, int max_tier = 6) const {
     for (int t = 1; t <= max_tier; ++t) {

@@ -146,6 +146,7 @@ class ScriptedPolicy : public RepairPolicy {
     else if (k == "use_face_open") UseFace(ctx, c, r, &cands);
     else if (k == "path_clearance") PathClearance(ctx, c, r, &cands);
     else if (k == "sightline") Sightline(ctx, c, r, &cands, &none);
+    else if (k == "reachable") Reachable(ctx, r, &cands);
     else if (k == "clearance_zone") ClearanceZone(ctx, c, r, &cands);
     else if (k == "near") Near(ctx, c, r, &cands);
     else if (k == "facing") Facing(ctx, c, r, &cands);
@@ -712,6 +713,16 @@ class ScriptedPolicy : public RepairPolicy {
       if (dir.norm() < 1e-9) continue;
       dir.normalize();
       out->push_back(Make(ctx, i, dir * deficit, "move " + ctx.Name(i) + " outward from the path at its bottleneck"));
+    }
+  }
+
+  // An unreachable item steps 0.3 m toward the open middle of the room.
+  void Reachable(const CheckContext& ctx, const CheckResult& r, std::vector<Candidate>* out) const {
+    for (int i : Offenders(ctx, r)) {
+      Vec2 dir = ctx.room.floor.Centroid() - ctx.layout.items[i].box.pose.center();
+      if (dir.norm() < 1e-9) continue;
+      out->push_back(Make(ctx, i, dir.normalized() * std::min(0.3, dir.norm()),
+                          "move " + ctx.Name(i) + " toward the open floor so it can be reached"));
     }
   }
 

@@ -244,6 +244,25 @@ struct Builder {
     for (const auto& sel : con->Sel("from")) { auto e = SelectorPathEnd(sel, *ctx, w); s.segments.insert(s.segments.end(), e.segments.begin(), e.segments.end()); }
     for (const auto& sel : con->Sel("to")) { auto e = SelectorPathEnd(sel, *ctx, w); t.segments.insert(t.segments.end(), e.segments.begin(), e.segments.end()); }
     if (s.segments.empty() || t.segments.empty()) return;
+    PathTerms(s, t, w);
+  }
+
+  // Every target the exact check finds unreachable gets a path's terms from
+  // the origin to its use side.
+  void Reachable() {
+    CheckResult r = CheckReachable(*con, *ctx);
+    if (!r.fail()) return;
+    double w = con->Num("min_width_m");
+    PathEnd s = ReachOrigin(*con, *ctx, w);
+    double depth = std::max(0.3, 0.5 * w + 0.01);
+    for (const auto& it : r.data["items"]) {
+      if (it["reachable"].get<bool>()) continue;
+      int i = scene.ItemIndex(it["item"].get<std::string>());
+      if (i >= 0) PathTerms(s, ItemUseSideEnd(i, *ctx, depth), w);
+    }
+  }
+
+  void PathTerms(const PathEnd& s, const PathEnd& t, double w) {
     // The exact planner's path at the required width; while there is none,
     // the widest passage there is (or the straight line between the ends),
     // and items are pushed off it.
@@ -487,6 +506,7 @@ struct Builder {
     else if (k == "door_approach_clear") DoorApproach();
     else if (k == "threshold_clear") Threshold();
     else if (k == "window_clear") WindowClear();
+    else if (k == "reachable") Reachable();
     else if (k == "use_face_open") UseFace();
     else if (k == "path_clearance") Path();
     else if (k == "clearance_zone") ClearanceZone();

@@ -27,6 +27,7 @@ target_compile_definitions(test_llm_room PRIVATE F2S_TEST_SOURCE_DIR="${PROJECT_
 f2s_test(dsl format_doc SOURCES dsl/format_doc_test.cc DEPS f2s_dsl)
 # checks/ (issue 3, Exact checks)
 f2s_test(checks path_clearance SOURCES checks/path_clearance_test.cc DEPS f2s_checks)
+f2s_test(checks reachable SOURCES checks/reachable_test.cc DEPS f2s_checks)
 # solver/ (issue 4, Ceres solver)
 f2s_test(solver end_to_end SOURCES solver/solver_test.cc DEPS f2s_solver)
 f2s_test(checks spatial SOURCES checks/spatial_test.cc DEPS f2s_checks)

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "dsl/constraint_kinds.h"
+#include "dsl/implicit_constraints.h"
 #include "tests/checks/check_support.h"
 
 namespace f2s {
@@ -156,7 +157,7 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
   int numeric_total = 0, numeric_passed = 0;
   std::set<std::string> kinds_seen;
   const std::set<std::string> statuses = {"pass", "fail", "skipped"}, relations = {"<=", ">=", "in", "min"},
-                               units = {"m", "deg", "%", "ratio", "found"};
+                               units = {"m", "deg", "%", "ratio", "found", "items"};
   for (const auto& r : e["results"]) {
     std::string where = r["id"].get<std::string>() + "@" + r["mode"].get<std::string>();
     std::set<std::string> keys;
@@ -195,7 +196,10 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
       }
     }
   }
-  // The spare room uses every numeric kind, so the data check above covers them all.
+  // The spare room uses every numeric kind of the spec, so the data check
+  // above covers them all; the extension kind `reachable` (not in the
+  // paper's case) has its data keys checked in checks/reachable_test.cc.
+  numeric.erase("reachable");
   EXPECT_EQ(kinds_seen, numeric) << "examples/spare_room/constraints.json no longer uses every numeric kind; "
                                     "the per-kind data check needs another scene for the missing ones";
   for (int t = 1; t <= 6; ++t) {
@@ -214,6 +218,7 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
   RoomModel room = BuildRoom(scene, kSpareScene);
   ConstraintSet set = LoadConstraints(SourcePath(kSpareConstraints));
   BindToScene(set, scene);
+  AddImplicitConstraints(&set);  // as f2s check does (none for this file)
   Evaluation ev = Evaluate(scene, room, set);
   ASSERT_EQ(ev.results.size(), e["results"].size());
   for (size_t k = 0; k < ev.results.size(); ++k) {

@@ -51,7 +51,10 @@ TEST(ConstraintKinds, EveryKindOfTheSpecIsKnown) {
       "daylight",      "glare",          "acoustic_separation", "heat_clearance", "llm_check",
       "vlm_check"};
   for (const auto& k : spec) EXPECT_NE(FindKind(k), nullptr) << k;
-  EXPECT_EQ(KindNames().size(), spec.size());
+  // Kinds beyond the spec are extensions, each documented in docs/format.md.
+  const std::vector<std::string> extensions = {"reachable"};
+  for (const auto& k : extensions) EXPECT_NE(FindKind(k), nullptr) << k;
+  EXPECT_EQ(KindNames().size(), spec.size() + extensions.size());
   EXPECT_EQ(FindKind("size_ratio")->cls, KindClass::kCheckOnly);
   EXPECT_EQ(FindKind("body_fit")->cls, KindClass::kCheckOnly);
   EXPECT_EQ(FindKind("llm_check")->cls, KindClass::kJudged);

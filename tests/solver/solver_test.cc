@@ -92,6 +92,44 @@ TEST(Solver, FlawedDraftEndsWithT1Passing) {
   }
 }
 
+TEST(Solver, AnUnreachableItemCountsAsOneFailureOfItsTier) {
+  Evaluation e;
+  CheckResult reach, near;
+  reach.kind = "reachable";
+  reach.tier = near.tier = 2;
+  reach.status = near.status = CheckStatus::kFail;
+  reach.measured = 3;  // three items cut off
+  near.kind = "near";
+  e.results = {reach, near};
+  EXPECT_EQ(TierScore::Of(e).failures[2], 4);
+  // One cut-off item less beats one other constraint more.
+  Evaluation f = e;
+  f.results[0].measured = 1;
+  f.results.push_back(near);
+  EXPECT_TRUE(TierScore::Of(f).BetterThan(TierScore::Of(e)));
+}
+
+TEST(Solver, ReachabilityOpensTheWayToABoxedInShelf) {
+  // A cabinet against the north wall with a sofa 0.3 m in front of it:
+  // nobody reaches the cabinet's front.
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "reach"}, {"criterion", "E1"}, {"kind", "reachable"}});
+  Case c = MakeCase(4.0, 3.5, {{"cabinet", 0.5, -1.5, 1.0, 0.5, 180}, {"sofa", 0.5, -0.7, 2.0, 0.9, 180}}, cons);
+  auto reach = [&](const Evaluation& e) {
+    for (const auto& r : e.results)
+      if (r.id == "reach") return r;
+    return CheckResult{};
+  };
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(before.t1_all_pass());
+  ASSERT_TRUE(reach(before).fail()) << reach(before).detail;
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(reach(r.after).pass()) << reach(r.after).detail;
+}
+
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
