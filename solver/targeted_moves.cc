@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/sat.h"
 #include "solver/move_util.h"
 
 namespace f2s {
@@ -95,6 +96,36 @@ bool Nudge(Scene* scene, const RoomModel& room, int a, double radius, std::mt199
     }
   }
   return false;
+}
+
+std::vector<Vec2> Footprint(const Item& it) {
+  return BoxPolygon(Box{PoseFromFacing(it.location.x(), it.location.z(), it.facing), 0.5 * it.dimensions.x(),
+                        0.5 * it.dimensions.z()});
+}
+Vec2 Centroid(const std::vector<Vec2>& p) {
+  Vec2 c = Vec2::Zero();
+  for (const auto& q : p) c += q;
+  return c / double(std::max<size_t>(1, p.size()));
+}
+
+// The shortest translation that takes polygon `b` out of convex `a` (SAT's
+// least-overlap axis, pointing from a to b), 3 cm beyond contact.
+Vec2 PushOut(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double best = 1e18;
+  Vec2 axis = Vec2::UnitX();
+  for (const auto* p : {&a, &b})
+    for (size_t i = 0; i < p->size(); ++i) {
+      Vec2 e = (*p)[(i + 1) % p->size()] - (*p)[i];
+      if (e.norm() < 1e-12) continue;
+      Vec2 n(-e.y() / e.norm(), e.x() / e.norm());
+      double amin = 1e18, amax = -1e18, bmin = 1e18, bmax = -1e18;
+      for (const auto& v : a) { amin = std::min(amin, v.dot(n)); amax = std::max(amax, v.dot(n)); }
+      for (const auto& v : b) { bmin = std::min(bmin, v.dot(n)); bmax = std::max(bmax, v.dot(n)); }
+      // Moving b along +n by amax - bmin separates them; along -n by bmax - amin.
+      if (amax - bmin < best) { best = amax - bmin; axis = n; }
+      if (bmax - amin < best) { best = bmax - amin; axis = -n; }
+    }
+  return axis * (best + 0.03);
 }
 
 // The items of a failing result that the move may touch (roots of on: chains).
@@ -190,6 +221,40 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       }
       PlaceItem(&m.scene, a, A.location.x(), A.location.z(), best);
       m.description = "align " + A.name + " with " + scene.furniture[b].name;
+      done = true;
+    } else if (c->kind == "clearance_zone" && r.data.contains("zones") && UniformInt(rng, 3) != 0) {
+      // Clear one intruded zone: push an intruder straight out of it, or
+      // (a wall in the way, or nothing movable) move the zone's item away.
+      std::vector<const Json*> hit;
+      for (const auto& z : r.data["zones"])
+        if (z.value("intrusion_m", 0.0) > 1e-4) hit.push_back(&z);
+      if (hit.empty()) continue;
+      const Json& z = *hit[UniformInt(rng, int(hit.size()))];
+      std::vector<Vec2> zone;
+      for (const auto& q : z["box"]) zone.emplace_back(q[0].get<double>(), q[1].get<double>());
+      int t = scene.ItemIndex(z["item"].get<std::string>());
+      if (t < 0 || zone.size() < 3) continue;
+      t = RootItem(scene, t);
+      std::vector<int> intruders;
+      for (int i : who)
+        if (i != t && ConvexPenetration(zone, Footprint(scene.furniture[i])) > 1e-4) intruders.push_back(i);
+      int a;
+      Vec2 shift;
+      if (!intruders.empty() && UniformInt(rng, 4) != 0) {
+        a = intruders[UniformInt(rng, int(intruders.size()))];
+        shift = PushOut(zone, Footprint(scene.furniture[a]));
+      } else {
+        a = t;
+        if (!Movable(scene.furniture[a])) continue;
+        Vec2 d = Centroid(Footprint(scene.furniture[t])) - Centroid(zone);
+        if (d.norm() < 1e-9) continue;
+        shift = d.normalized() * (z["intrusion_m"].get<double>() + 0.03);
+      }
+      const Item& A = scene.furniture[a];
+      Vec2 p(A.location.x() + shift.x(), A.location.z() + shift.y());
+      if (!Fits(m.scene, room, a, p, A.facing, 0.02)) continue;
+      PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
+      m.description = "clear " + r.id + " of " + (a == t ? "its wall: move " : "") + A.name;
       done = true;
     } else if (!who.empty()) {
       // A path's bottleneck, a clearance zone, a door or window: move one
