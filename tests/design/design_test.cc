@@ -201,7 +201,9 @@ TEST(Design, WholePipelineWritesEveryFile) {
   CmdResult solve = F2s(dir, "", "solve " + out + "/draft.json " + out + "/constraints.json -o " + (dir / "s.json") +
                                      " --report " + (dir / "r.json") + " --time-limit 5 -q");
   ASSERT_LE(solve.exit_code, 1) << solve.err;
-  for (const auto& [key, value] : ReadJsonFile(dir / "r.json").items()) EXPECT_TRUE(report.contains(key)) << key;
+  // Held by name: items() of a temporary dangles (ASan found it).
+  const json solve_report = ReadJsonFile(dir / "r.json");
+  for (const auto& [key, value] : solve_report.items()) EXPECT_TRUE(report.contains(key)) << key;
 }
 
 TEST(Design, JudgedT1FailureExitsOne) {

@@ -138,6 +138,16 @@ def main():
     with open(tmp, "w") as f:
         f.write(str(server.server_address[1]))
     os.replace(tmp, args.port_file)
+    # Belt and braces with the test's PR_SET_PDEATHSIG: once the test that
+    # started us is gone, stop.
+    parent = os.getppid()
+
+    def watch_parent():
+        while os.getppid() == parent:
+            time.sleep(0.2)
+        os._exit(0)
+
+    threading.Thread(target=watch_parent, daemon=True).start()
     try:
         server.serve_forever(poll_interval=0.05)
     except KeyboardInterrupt:

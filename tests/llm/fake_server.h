@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/types.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -68,8 +69,14 @@ class FakeOpenAiServer {
     log_path_ = dir_ / "requests.jsonl";
     WriteText(script_path, script.dump());
     const std::string server = SourceDir() + "/tests/llm/fake_openai_server.py";
+    const pid_t parent = getpid();
     pid_ = fork();
     if (pid_ == 0) {
+      // The server dies with the test: a test that aborts (a sanitizer
+      // report, a crash) never runs the destructor, and an orphaned server
+      // holding the test's output pipe would keep ctest waiting forever.
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != parent) _exit(0);
       execlp("python3", "python3", server.c_str(), "--script", script_path.c_str(), "--log", log_path_.c_str(),
              "--port-file", port_path.c_str(), static_cast<char*>(nullptr));
       _exit(127);
