@@ -12,8 +12,11 @@
 # build parallelism (default 1: the machine is shared).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Same compiler cache across clones (see scripts/build.sh).
+# Same compiler cache across clones (see scripts/build.sh). This build has
+# debug info (-g), for which ccache also hashes the working directory unless
+# told not to: without NOHASHDIR every fresh clone (CI) rebuilds it cold.
 export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1
 export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
 
 SECONDS_PER_TARGET="${1:-60}"

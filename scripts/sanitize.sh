@@ -9,8 +9,11 @@
 # F2S_JOBS sets the build and ctest parallelism (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Same compiler cache across clones (see scripts/build.sh).
+# Same compiler cache across clones (see scripts/build.sh). This build has
+# debug info (-g), for which ccache also hashes the working directory unless
+# told not to: without NOHASHDIR every fresh clone (CI) rebuilds it cold.
 export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1
 export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
 JOBS="${F2S_JOBS:-$(nproc)}"
 BUILD=build-asan
