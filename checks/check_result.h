@@ -27,6 +27,10 @@ struct CheckResult {
   std::vector<std::string> offenders;
   std::string detail;
   Json data = Json::object();   // kind-specific: path, bottleneck, ratios...
+  // How many requirements a failure stands for in the solver's
+  // lexicographic score (reachable: one per unreachable item); reports
+  // count every result once. Not written to reports.
+  int failure_units = 1;
 
   bool pass() const { return status == CheckStatus::kPass; }
   bool fail() const { return status == CheckStatus::kFail; }

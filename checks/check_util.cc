@@ -128,25 +128,30 @@ bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out) {
   }
 }
 
+namespace {
+// Segments along the chosen sides of a box at `depth` from their faces.
+PathEnd SideSegments(const Box& b, double depth, bool front, bool back, bool sides) {
+  PathEnd e;
+  auto along_v = [&](double sv) {
+    double v = sv * (b.half_d + depth);
+    e.segments.emplace_back(b.pose.ToWorld(-b.half_w, v), b.pose.ToWorld(b.half_w, v));
+  };
+  auto along_u = [&](double su) {
+    double u = su * (b.half_w + depth);
+    e.segments.emplace_back(b.pose.ToWorld(u, -b.half_d), b.pose.ToWorld(u, b.half_d));
+  };
+  if (front) along_v(1);
+  if (back) along_v(-1);
+  if (sides) { along_u(1); along_u(-1); }
+  return e;
+}
+}  // namespace
+
 PathEnd ItemAccessEnd(int item, const CheckContext& ctx, double depth) {
   int root = ctx.SupportRoot(item);
-  const Item& it = ctx.scene.furniture[root];
-  const Box& b = ctx.layout.items[root].box;
-  PathEnd e;
-  auto side = [&](double su, double sv) {
-    // The segment along a side at `depth` from its face.
-    if (sv != 0) {
-      double v = sv * (b.half_d + depth);
-      e.segments.emplace_back(b.pose.ToWorld(-b.half_w, v), b.pose.ToWorld(b.half_w, v));
-    } else {
-      double u = su * (b.half_w + depth);
-      e.segments.emplace_back(b.pose.ToWorld(u, -b.half_d), b.pose.ToWorld(u, b.half_d));
-    }
-  };
-  side(0, 1);
-  if (it.orientation != Orientation::kDirectional) side(0, -1);
-  if (it.orientation == Orientation::kSymmetric) { side(1, 0); side(-1, 0); }
-  return e;
+  const Orientation o = ctx.scene.furniture[root].orientation;
+  return SideSegments(ctx.layout.items[root].box, depth, true, o != Orientation::kDirectional,
+                      o == Orientation::kSymmetric);
 }
 
 PathEnd ItemUseSideEnd(int item, const CheckContext& ctx, double depth) {
@@ -154,33 +159,25 @@ PathEnd ItemUseSideEnd(int item, const CheckContext& ctx, double depth) {
   const Item& it = ctx.scene.furniture[root];
   static const std::set<std::string> kFrontUse = {"sofa",  "storage", "desk",       "counter", "appliance", "stove",
                                                   "sink",  "oven",    "instrument", "easel",   "fireplace", "screen"};
-  if (it.orientation == Orientation::kDirectional && kFrontUse.count(it.category)) return ItemAccessEnd(root, ctx, depth);
-  const Box& b = ctx.layout.items[root].box;
+  bool front_only = it.orientation == Orientation::kDirectional && kFrontUse.count(it.category);
+  return SideSegments(ctx.layout.items[root].box, depth, true, !front_only, !front_only);
+}
+
+PathEnd CombinedEnd(const std::vector<Selector>& sels, const CheckContext& ctx, double width) {
   PathEnd e;
-  for (double sv : {1.0, -1.0}) {
-    double v = sv * (b.half_d + depth);
-    e.segments.emplace_back(b.pose.ToWorld(-b.half_w, v), b.pose.ToWorld(b.half_w, v));
-  }
-  for (double su : {1.0, -1.0}) {
-    double u = su * (b.half_w + depth);
-    e.segments.emplace_back(b.pose.ToWorld(u, -b.half_d), b.pose.ToWorld(u, b.half_d));
+  for (const auto& s : sels) {
+    PathEnd one = SelectorPathEnd(s, ctx, width);
+    e.segments.insert(e.segments.end(), one.segments.begin(), one.segments.end());
   }
   return e;
 }
 
 PathEnd ReachOrigin(const Constraint& c, const CheckContext& ctx, double width) {
-  PathEnd e;
-  if (c.HasSel("from")) {
-    for (const auto& s : c.Sel("from")) {
-      PathEnd one = SelectorPathEnd(s, ctx, width);
-      e.segments.insert(e.segments.end(), one.segments.begin(), one.segments.end());
-    }
-    return e;
-  }
+  if (c.HasSel("from")) return CombinedEnd(c.Sel("from"), ctx, width);
   const Opening* door = nullptr;
   for (const auto& o : ctx.room.openings)
     if (o.kind == OpeningKind::kDoor && (!door || (o.main && !door->main))) door = &o;
-  if (!door) return e;
+  if (!door) return {};
   Selector s;
   s.kind = SelectorKind::kDoor;
   s.name = door->name;

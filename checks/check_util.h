@@ -30,6 +30,8 @@ bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out);
 // segment across the width at depth w/2 + 1 cm; an item's access side at
 // depth max(0.3, w/2 + 1 cm); a zone within 0.3 m of its geometry).
 PathEnd SelectorPathEnd(const Selector& s, const CheckContext& ctx, double width);
+// Several selectors as one path end (reaching any of them is reaching it).
+PathEnd CombinedEnd(const std::vector<Selector>& sels, const CheckContext& ctx, double width);
 // The access segments of an item (front; axial: front and back; symmetric: all sides).
 PathEnd ItemAccessEnd(int item, const CheckContext& ctx, double depth);
 // The sides an item is used from, as path-end segments at `depth`: the

@@ -12,14 +12,6 @@
 namespace f2s {
 
 namespace {
-PathEnd CombinedEnd(const std::vector<Selector>& sels, const CheckContext& ctx, double width) {
-  PathEnd e;
-  for (const auto& s : sels) {
-    PathEnd one = SelectorPathEnd(s, ctx, width);
-    e.segments.insert(e.segments.end(), one.segments.begin(), one.segments.end());
-  }
-  return e;
-}
 Json PointJson(const Vec2& p) { return Json::array({p.x(), p.y()}); }
 }  // namespace
 
@@ -122,6 +114,7 @@ CheckResult CheckReachable(const Constraint& c, const CheckContext& ctx) {
     return r;
   }
   FinishAtMost(&r, unreachable, 0.0, 0.0);
+  r.failure_units = std::max(1, unreachable);
   r.unit = "items";
   r.data = {{"items", items}, {"min_width_m", w}, {"blockers", blockers}};
   r.detail = unreachable == 0 ? "all " + std::to_string(items.size()) + " items reachable at " + Fmt(w) + " m"

@@ -24,16 +24,6 @@ std::vector<const Opening*> SelectedOpenings(const Constraint& c, const std::str
   return out;
 }
 
-// A box on the room side of an opening: `depth` deep, `width` wide, flush with the inner face.
-Box OpeningFrontBox(const RoomModel& room, const Opening& o, double depth, double width) {
-  const WallInfo& w = room.walls[o.wall];
-  Vec2 c = room.OpeningCenter(o) + 0.5 * depth * w.normal;
-  Box b;
-  b.pose = PoseFromFacing(c.x(), c.y(), w.facing);
-  b.half_w = 0.5 * width;
-  b.half_d = 0.5 * depth;
-  return b;
-}
 
 // Deepest penetration of any obstacle into `region`, collecting offenders;
 // with `margin`, an obstacle closer than that to the region counts too
@@ -76,7 +66,7 @@ CheckResult CheckDoorApproachClear(const Constraint& c, const CheckContext& ctx)
   double worst = 0;
   for (const Opening* o : SelectedOpenings(c, "doors", ctx, OpeningKind::kDoor)) {
     double width = c.HasNum("width_m") ? c.Num("width_m") : o->width;
-    Box b = OpeningFrontBox(ctx.room, *o, c.Num("depth_m"), width);
+    Box b = ctx.room.OpeningFrontBox(*o, c.Num("depth_m"), width);
     worst = std::max(worst, RegionIntrusion(BoxPolygon(b), ctx, &r));
   }
   FinishAtMost(&r, worst, 0.0);
@@ -93,7 +83,7 @@ CheckResult CheckThresholdClear(const Constraint& c, const CheckContext& ctx) {
     any = true;
     const WallInfo& w = ctx.room.walls[o->wall];
     // Blocked spans along the opening within the band in front of it.
-    Box band = OpeningFrontBox(ctx.room, *o, depth, o->width);
+    Box band = ctx.room.OpeningFrontBox(*o, depth, o->width);
     auto band_poly = BoxPolygon(band);
     std::vector<std::pair<double, double>> blocked;
     for (const auto& [id, poly] : ctx.Obstacles()) {
@@ -131,7 +121,7 @@ CheckResult CheckWindowClear(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   double worst = 0;
   for (const Opening* o : SelectedOpenings(c, "windows", ctx, OpeningKind::kWindow)) {
-    Box b = OpeningFrontBox(ctx.room, *o, c.Num("depth_m"), o->width);
+    Box b = ctx.room.OpeningFrontBox(*o, c.Num("depth_m"), o->width);
     auto region = BoxPolygon(b);
     // Items reaching above the sill, curtains and rugs exempt; wall items too.
     for (const auto& g : ctx.layout.items) {

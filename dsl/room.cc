@@ -107,6 +107,11 @@ Vec2 RoomModel::OpeningJamb(const Opening& o, bool plus_u) const {
 Vec2 RoomModel::ApproachPoint(const Opening& o, double depth) const {
   return OpeningCenter(o) + depth * walls[o.wall].normal;
 }
+Box RoomModel::OpeningFrontBox(const Opening& o, double depth, double width) const {
+  const WallInfo& w = walls[o.wall];
+  Vec2 c = OpeningCenter(o) + 0.5 * depth * w.normal;
+  return Box{PoseFromFacing(c.x(), c.y(), w.facing), 0.5 * width, 0.5 * depth};
+}
 Vec2 RoomModel::HingePoint(const Opening& o) const {
   // Hinge `left` is the left of a person inside facing the door: the -u jamb.
   return OpeningJamb(o, o.hinge == Hinge::kRight);

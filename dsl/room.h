@@ -57,6 +57,9 @@ struct RoomModel {
   Vec2 OpeningCenter(const Opening& o) const;                 // on the inner face
   Vec2 OpeningJamb(const Opening& o, bool plus_u) const;      // inner-face jamb point
   Vec2 ApproachPoint(const Opening& o, double depth = 0.5) const;
+  // The box on the room side of an opening: `depth` deep, `width` wide,
+  // centred on it and flush with the inner face.
+  Box OpeningFrontBox(const Opening& o, double depth, double width) const;
   // The in-swinging leaf's quarter disc as a polygon (hinge first); empty
   // for doors that sweep nothing inside.
   std::vector<Vec2> SwingSector(const Opening& o, int arc_segments = 16) const;

@@ -8,6 +8,7 @@
 // positive when the shapes overlap (the translation needed to separate them
 // along the best axis), negative when separated (then -depth is a lower bound
 // on the gap along that axis).
+#include <algorithm>
 #include <vector>
 
 #include "geometry/box.h"
@@ -61,6 +62,27 @@ T ConvexPenetration(const std::vector<Vec2T<T>>& a, const std::vector<Vec2T<T>>&
   test_axes(a);
   test_axes(b);
   return best;
+}
+
+// The shortest translation that moves convex `b` out of convex `a`: along
+// the separating-axis candidate (edge normals of both) that needs the least
+// travel, pointing away from a. Zero-length when they are already apart.
+inline Vec2 ConvexSeparation(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double best = 1e300;
+  Vec2 axis = Vec2::UnitX();
+  for (const auto* p : {&a, &b})
+    for (size_t i = 0; i < p->size(); ++i) {
+      Vec2 e = (*p)[(i + 1) % p->size()] - (*p)[i];
+      if (e.norm() < 1e-12) continue;
+      Vec2 n(-e.y() / e.norm(), e.x() / e.norm());
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (const auto& v : a) { amin = std::min(amin, v.dot(n)); amax = std::max(amax, v.dot(n)); }
+      for (const auto& v : b) { bmin = std::min(bmin, v.dot(n)); bmax = std::max(bmax, v.dot(n)); }
+      // b moves along +n by amax - bmin, or along -n by bmax - amin.
+      if (amax - bmin < best) { best = amax - bmin; axis = n; }
+      if (bmax - amin < best) { best = bmax - amin; axis = -n; }
+    }
+  return axis * std::max(0.0, best);
 }
 
 template <typename T>

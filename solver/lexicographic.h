@@ -3,7 +3,6 @@
 // tier 1 beats anything in later tiers, then less total violation, then tier 2...
 #include <algorithm>
 #include <array>
-#include <cmath>
 
 #include "checks/evaluate.h"
 
@@ -12,14 +11,13 @@ namespace f2s {
 struct TierScore {
   std::array<int, 7> failures{};
   std::array<double, 7> violation{};
-  // A `reachable` result counts one failure per unreachable item: it stands
-  // for one requirement per item (each piece of furniture usable), and as a
-  // single failure the search would trade any number of cut-off items for
-  // one other constraint of its tier.
+  // A failure counts as the requirements it stands for (a `reachable`
+  // result: one per cut-off item, else the search would trade any number
+  // of them for one other constraint of the tier).
   static TierScore Of(const Evaluation& e) {
-    TierScore s{e.failures_by_tier(), e.violation_by_tier()};
+    TierScore s{{}, e.violation_by_tier()};
     for (const auto& r : e.results)
-      if (r.kind == "reachable" && r.fail()) s.failures[r.tier] += std::max(0, int(std::lround(r.measured)) - 1);
+      if (r.fail()) s.failures[r.tier] += std::max(1, r.failure_units);
     return s;
   }
   // Strictly better on tiers 1..max_tier.

@@ -38,10 +38,7 @@ bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, doubl
     auto poly = BoxPolygon(b);
     for (const auto& o : room.openings) {
       if (o.kind != OpeningKind::kDoor && o.kind != OpeningKind::kOpening) continue;
-      const WallInfo& w = room.walls[o.wall];
-      Vec2 c = room.OpeningCenter(o) + 0.3 * w.normal;
-      Box approach{PoseFromFacing(c.x(), c.y(), w.facing), 0.5 * o.width, 0.3};
-      if (ConvexPenetration(poly, BoxPolygon(approach)) > 0) return false;
+      if (ConvexPenetration(poly, BoxPolygon(room.OpeningFrontBox(o, 0.6, o.width))) > 0) return false;
       auto sector = room.SwingSector(o, 8);
       if (sector.size() >= 3 && ConvexPenetration(poly, sector) > 0) return false;
     }

@@ -9,7 +9,6 @@
 
 namespace f2s {
 
-
 std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
                                const Evaluation& eval, std::mt19937* rng, int max_moves) {
   // The lowest tier that still fails, and the items to blame there.

@@ -617,10 +617,7 @@ class ScriptedPolicy : public RepairPolicy {
   }
 
   Poly FrontBox(const CheckContext& ctx, const Opening& o, double depth, double width) const {
-    const WallInfo& w = ctx.room.walls[o.wall];
-    Vec2 cc = ctx.room.OpeningCenter(o) + 0.5 * depth * w.normal;
-    Box b{PoseFromFacing(cc.x(), cc.y(), w.facing), 0.5 * width, 0.5 * depth};
-    return BoxPolygon(b);
+    return BoxPolygon(ctx.room.OpeningFrontBox(o, depth, width));
   }
 
   void DoorSwing(const CheckContext& ctx, const Constraint& c, const CheckResult& r, std::vector<Candidate>* out) const {

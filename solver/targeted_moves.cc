@@ -108,26 +108,6 @@ Vec2 Centroid(const std::vector<Vec2>& p) {
   return c / double(std::max<size_t>(1, p.size()));
 }
 
-// The shortest translation that takes polygon `b` out of convex `a` (SAT's
-// least-overlap axis, pointing from a to b), 3 cm beyond contact.
-Vec2 PushOut(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  double best = 1e18;
-  Vec2 axis = Vec2::UnitX();
-  for (const auto* p : {&a, &b})
-    for (size_t i = 0; i < p->size(); ++i) {
-      Vec2 e = (*p)[(i + 1) % p->size()] - (*p)[i];
-      if (e.norm() < 1e-12) continue;
-      Vec2 n(-e.y() / e.norm(), e.x() / e.norm());
-      double amin = 1e18, amax = -1e18, bmin = 1e18, bmax = -1e18;
-      for (const auto& v : a) { amin = std::min(amin, v.dot(n)); amax = std::max(amax, v.dot(n)); }
-      for (const auto& v : b) { bmin = std::min(bmin, v.dot(n)); bmax = std::max(bmax, v.dot(n)); }
-      // Moving b along +n by amax - bmin separates them; along -n by bmax - amin.
-      if (amax - bmin < best) { best = amax - bmin; axis = n; }
-      if (bmax - amin < best) { best = bmax - amin; axis = -n; }
-    }
-  return axis * (best + 0.03);
-}
-
 // The items of a failing result that the move may touch (roots of on: chains).
 std::vector<int> OffenderItems(const Scene& scene, const CheckResult& r) {
   std::vector<int> out;
@@ -242,7 +222,8 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       Vec2 shift;
       if (!intruders.empty() && UniformInt(rng, 4) != 0) {
         a = intruders[UniformInt(rng, int(intruders.size()))];
-        shift = PushOut(zone, Footprint(scene.furniture[a]));
+        Vec2 out = ConvexSeparation(zone, Footprint(scene.furniture[a]));
+        shift = out + 0.03 * out.normalized();  // 3 cm beyond contact
       } else {
         a = t;
         if (!Movable(scene.furniture[a])) continue;

@@ -181,11 +181,6 @@ struct Builder {
     }
   }
 
-  Box OpeningBox(const Opening& o, double depth, double width) const {
-    const WallInfo& w = room.walls[o.wall];
-    Vec2 c = room.OpeningCenter(o) + 0.5 * depth * w.normal;
-    return Box{PoseFromFacing(c.x(), c.y(), w.facing), 0.5 * width, 0.5 * depth};
-  }
   std::vector<const Opening*> Openings(const std::string& key, OpeningKind kind) const {
     std::vector<const Opening*> out;
     if (con->HasSel(key)) {
@@ -207,17 +202,17 @@ struct Builder {
   void DoorApproach() {
     for (const Opening* o : Openings("doors", OpeningKind::kDoor)) {
       double width = con->HasNum("width_m") ? con->Num("width_m") : o->width;
-      AvoidPolygon(BoxPolygon(OpeningBox(*o, con->Num("depth_m"), width)), opt.hard_margin);
+      AvoidPolygon(BoxPolygon(room.OpeningFrontBox(*o, con->Num("depth_m"), width)), opt.hard_margin);
     }
   }
   void Threshold() {
     for (const Opening* o : Openings("openings", OpeningKind::kOpening))
-      AvoidPolygon(BoxPolygon(OpeningBox(*o, con->Num("depth_m"), std::min(o->width, con->Num("min_width_m") + 0.05))),
+      AvoidPolygon(BoxPolygon(room.OpeningFrontBox(*o, con->Num("depth_m"), std::min(o->width, con->Num("min_width_m") + 0.05))),
                    opt.hard_margin);
   }
   void WindowClear() {
     for (const Opening* o : Openings("windows", OpeningKind::kWindow)) {
-      auto poly = BoxPolygon(OpeningBox(*o, con->Num("depth_m"), o->width));
+      auto poly = BoxPolygon(room.OpeningFrontBox(*o, con->Num("depth_m"), o->width));
       for (const auto& g : layout->items) {
         const Item& it = scene.furniture[g.index];
         if (it.category == "curtain" || it.category == "rug" || g.top <= o->sill() + 1e-6 || g.bottom >= o->top) continue;
@@ -240,9 +235,7 @@ struct Builder {
 
   void Path() {
     double w = con->Num("min_width_m");
-    PathEnd s, t;
-    for (const auto& sel : con->Sel("from")) { auto e = SelectorPathEnd(sel, *ctx, w); s.segments.insert(s.segments.end(), e.segments.begin(), e.segments.end()); }
-    for (const auto& sel : con->Sel("to")) { auto e = SelectorPathEnd(sel, *ctx, w); t.segments.insert(t.segments.end(), e.segments.begin(), e.segments.end()); }
+    PathEnd s = CombinedEnd(con->Sel("from"), *ctx, w), t = CombinedEnd(con->Sel("to"), *ctx, w);
     if (s.segments.empty() || t.segments.empty()) return;
     PathTerms(s, t, w);
   }

@@ -45,6 +45,7 @@ TEST(Reachable, ANarrowGapInFrontOfTheShelfMakesItUnreachable) {
   CheckResult r = CheckOne(scene, Reach(0.6));
   EXPECT_TRUE(r.fail());
   EXPECT_EQ(r.measured, 1.0);
+  EXPECT_EQ(r.failure_units, 1);  // one cut-off item, one failure in the solver's score
   EXPECT_NEAR(r.margin, -1.0, 1e-12);
   // The shelf, then what cuts it off: the block (and the wall) at the gap.
   EXPECT_THAT(r.offenders, UnorderedElementsAre("bookshelf", "block"));

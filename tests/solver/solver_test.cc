@@ -99,12 +99,14 @@ TEST(Solver, AnUnreachableItemCountsAsOneFailureOfItsTier) {
   reach.tier = near.tier = 2;
   reach.status = near.status = CheckStatus::kFail;
   reach.measured = 3;  // three items cut off
+  reach.failure_units = 3;
   near.kind = "near";
   e.results = {reach, near};
   EXPECT_EQ(TierScore::Of(e).failures[2], 4);
   // One cut-off item less beats one other constraint more.
   Evaluation f = e;
   f.results[0].measured = 1;
+  f.results[0].failure_units = 1;
   f.results.push_back(near);
   EXPECT_TRUE(TierScore::Of(f).BetterThan(TierScore::Of(e)));
 }
