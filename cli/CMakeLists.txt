@@ -16,3 +16,6 @@ target_sources(f2s PRIVATE design_command.cc)
 target_link_libraries(f2s PRIVATE f2s_design)
 # tool: the paper's evaluation tools on the exact geometry
 target_sources(f2s PRIVATE tool_command.cc)
+# metrics: layout metrics without a constraint file
+target_sources(f2s PRIVATE metrics_command.cc)
+target_link_libraries(f2s PRIVATE f2s_metrics)

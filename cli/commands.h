@@ -21,5 +21,6 @@ void RegisterGenerate(CLI::App& app, int* exit_code);
 void RegisterRepair(CLI::App& app, int* exit_code);
 void RegisterCompare(CLI::App& app, int* exit_code);
 void RegisterDesign(CLI::App& app, int* exit_code);
+void RegisterMetrics(CLI::App& app, int* exit_code);
 
 }  // namespace f2s::cli

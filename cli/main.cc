@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   RegisterRepair(app, &exit_code);
   RegisterCompare(app, &exit_code);
   RegisterDesign(app, &exit_code);
+  RegisterMetrics(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,5 @@
 // f2s solve SCENE CONSTRAINTS -o solved.json [--report r.json] [--seed N]
-//   [--threads N] [--time-limit S] [--trace trace.csv] [--on-interrupt save|discard]
+//   [--threads N] [--time-limit S] [--hygiene-rank N] [--trace trace.csv] [--on-interrupt save|discard]
 #include <signal.h>
 #include <unistd.h>
 
@@ -73,6 +73,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     std::string scene, constraints, out, report, trace, html;
     unsigned seed = 1;
     int threads = 1;
+    int hygiene_rank = 6;
     double time_limit = 30;
     bool quiet = false;
     bool no_implicit = false;
@@ -86,6 +87,10 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--seed", o->seed, "random seed for restarts (same seed, same output)");
   cmd->add_option("--threads", o->threads, "worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--time-limit", o->time_limit, "seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--hygiene-rank", o->hygiene_rank,
+                  "rank overlap-free and reachable layouts (docs/solver.md \"Hygiene\") below the file's tiers 1..N "
+                  "and above the rest; 6 (default): never at the cost of a pass, 0: above every tier")
+      ->check(CLI::Range(0, 6));
   cmd->add_option("--trace", o->trace, "per-iteration convergence trace (CSV)");
   cmd->add_option("--html", o->html, "self-contained HTML report: plans before/after, constraints by tier, convergence");
   cmd->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
@@ -101,6 +106,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     so.time_limit_s = o->time_limit;
     so.verbose = !o->quiet;
     so.threads = o->threads;
+    so.hygiene_rank = o->hygiene_rank;
     so.cancel = &g_interrupted;
     // Loading is not interruptible (the default action ends it); the solve
     // and the writes are. A second signal during the writes ends the process

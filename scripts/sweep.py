@@ -38,6 +38,7 @@ def main():
     ap.add_argument("--time-limit", default="30")
     ap.add_argument("--threads", default="1")
     ap.add_argument("--seed", default="1", help="the solver's seed")
+    ap.add_argument("--extra", default="", help="more f2s solve options, one string (e.g. \"--hygiene-rank 2\")")
     ap.add_argument("--out", default="/tmp/f2s-sweep")
     ap.add_argument("--cases", nargs="*", help="case folders (scene.json, constraints.json) to solve instead")
     a = ap.parse_args()
@@ -60,7 +61,8 @@ def main():
         os.makedirs(d, exist_ok=True)
         t0 = time.time()
         p = subprocess.run([a.f2s, "solve", scene, constraints, "-o", f"{d}/solved.json", "--report", f"{d}/report.json",
-                            "--time-limit", a.time_limit, "--threads", a.threads, "--seed", a.seed, "-q"], capture_output=True, text=True)
+                            "--time-limit", a.time_limit, "--threads", a.threads, "--seed", a.seed, "-q"] + a.extra.split(),
+                           capture_output=True, text=True)
         wall = time.time() - t0
         if p.returncode not in (0, 1):
             print(f"{label}: exit {p.returncode}: {p.stderr.strip()[:300]}", file=sys.stderr)

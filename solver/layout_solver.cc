@@ -13,6 +13,7 @@
 
 #include "checks/layout.h"
 #include "costs/relation_costs.h"
+#include "solver/hygiene.h"
 #include "solver/lexicographic.h"
 #include "solver/moves.h"
 #include "solver/pose_table.h"
@@ -61,20 +62,37 @@ struct Solver {
   // One Ceres solve of the terms of tiers 1..tier on `scene`, in place. Owns
   // its own ceres::Problem; safe to run on several threads with separate
   // multipliers and traces.
+  // `extra` (solver/hygiene) adds every term of another set at `extra_weight`,
+  // below the lexicographic weights of the file's tiers.
   TierRecord SolveWith(Scene* scene, int tier, int outer, int max_iterations, Multipliers* rho,
-                       std::vector<IterationRecord>* trace) const {
+                       std::vector<IterationRecord>* trace, const ConstraintSet* extra = nullptr,
+                       double extra_weight = 1.0) const {
     auto t_build = Clock::now();
     ReattachChildren(scene, relatives);
     PoseTable poses(*scene, set, &relatives);
     TermOptions to;
     to.max_tier = tier;
     std::vector<Term> terms = BuildTerms(*scene, room, set, &poses, to);
+    size_t own_terms = terms.size();
+    if (extra) {
+      TermOptions eo;
+      eo.max_tier = 6;
+      for (auto& t : BuildTerms(*scene, room, *extra, &poses, eo)) terms.push_back(std::move(t));
+    }
     double build_s = Seconds(t_build);
     ceres::Problem::Options po;
     ceres::Problem problem(po);
     auto& slots = poses.slots();
     for (auto& s : slots) problem.AddParameterBlock(s.p.data(), 3);
-    for (const auto& t : terms) {
+    for (size_t k = 0; k < terms.size(); ++k) {
+      const Term& t = terms[k];
+      if (k >= own_terms) {
+        std::vector<double*> blocks;
+        for (int sl : t.slots) blocks.push_back(slots[sl].p.data());
+        problem.AddResidualBlock(t.cost, new ceres::ScaledLoss(nullptr, t.weight * extra_weight, ceres::TAKE_OWNERSHIP),
+                                 blocks);
+        continue;
+      }
       // Lexicographic weights: every earlier tier two orders of magnitude
       // above the next, T1 never below 1e4, and a multiplier (at most 10x)
       // on earlier terms the exact checks found violated. Earlier tiers stay
@@ -400,6 +418,93 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     }
   }
 
+  // solver/hygiene: the lowest priority of all, below every tier of the
+  // file. Overlaps the file allows, items cut off from the entry: moves aimed
+  // at them, each polished by a T1 solve, kept only when no tier of the
+  // file loses a pass (and the input stays beaten).
+  const ConstraintSet hygiene = HygieneConstraints();
+  auto hygiene_eval = [&](const Scene& sc) {
+    EvaluateOptions eo;
+    eo.want_paths = false;
+    return Evaluate(sc, room, hygiene, eo);
+  };
+  Evaluation best_hyg = hygiene_eval(best);
+  result.hygiene_before = best_hyg;
+  const TierScore input_score = TierScore::Of(result.before);
+  // Hygiene ranks below the file's tiers 1..rank (pass counts) and above
+  // the rest; rank 6 (the default) keeps every pass of the file.
+  const int rank = std::clamp(opt.hygiene_rank, 0, 6);
+  auto hygiene_better = [&](const TierScore& cand, const TierScore& cand_hyg, const TierScore& cur,
+                            const TierScore& cur_hyg) {
+    if (input_score.BetterThan(cand)) return false;
+    for (int t = 1; t <= rank; ++t)
+      if (cand.failures[t] != cur.failures[t]) return cand.failures[t] < cur.failures[t];
+    if (cand_hyg.BetterThan(cur_hyg, 3)) return true;
+    if (cur_hyg.BetterThan(cand_hyg, 3)) return false;
+    return cand.BetterThan(cur);
+  };
+  double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
+                                Seconds(s.start) < hygiene_deadline;
+       ++round) {
+    auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
+    if (moves.empty()) break;
+    // The first round also tries no move at all: the hygiene terms alone.
+    if (round == 0) moves.insert(moves.begin(), Move{"hygiene terms alone", best});
+    std::vector<Scene> trials(moves.size());
+    std::vector<Evaluation> evals(moves.size()), hyg(moves.size());
+    auto run = [&](size_t k) {
+      Scene t = moves[k].scene;
+      Solver::Multipliers local = s.rho;
+      std::vector<IterationRecord> trace;
+      s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene);
+      s.SolveWith(&t, 1, 1, 60, &local, &trace);
+      EvaluateOptions eo;
+      eo.want_paths = false;
+      evals[k] = Evaluate(t, room, set, eo);
+      hyg[k] = hygiene_eval(t);
+      trials[k] = std::move(t);
+    };
+    int threads = std::max(1, std::min<int>(opt.threads, int(moves.size())));
+    if (threads == 1) {
+      for (size_t k = 0; k < moves.size(); ++k) run(k);
+    } else {
+      std::vector<std::thread> pool;
+      for (int w = 0; w < threads; ++w)
+        pool.emplace_back([&, w] {
+          for (size_t k = w; k < moves.size(); k += threads) run(k);
+        });
+      for (auto& th : pool) th.join();
+    }
+    int pick = -1;
+    TierScore pick_hyg = TierScore::Of(best_hyg), pick_score = best_score;
+    for (size_t k = 0; k < moves.size(); ++k) {
+      TierScore h = TierScore::Of(hyg[k]), u = TierScore::Of(evals[k]);
+      if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
+        std::string f;
+        for (int t = 1; t <= 6; ++t) f += " " + std::to_string(u.failures[t]);
+        log("  hygiene candidate " + moves[k].description + ": hygiene fails " + std::to_string(h.failures[1]) + " " +
+            std::to_string(h.failures[2]) + " " + std::to_string(h.failures[3]) + ", tiers" + f);
+      }
+      if (hygiene_better(u, h, pick_score, pick_hyg)) {
+        pick = int(k);
+        pick_hyg = h;
+        pick_score = u;
+      }
+    }
+    result.search_trials += int(moves.size());
+    idle = pick >= 0 ? 0 : idle + 1;
+    if (pick >= 0) {
+      best = trials[pick];
+      best_eval = evals[pick];
+      best_score = TierScore::Of(best_eval);
+      best_hyg = hyg[pick];
+      result.hygiene_accepted++;
+      log("hygiene: " + moves[pick].description + " accepted; hygiene failures " + std::to_string(pick_hyg.failures[1]) +
+          " " + std::to_string(pick_hyg.failures[2]) + " " + std::to_string(pick_hyg.failures[3]));
+    }
+  }
+
   // Whole-degree facings, then a final T1 polish if rounding broke anything.
   ReattachChildren(&best, s.relatives);
   Scene rounded = best;
@@ -418,6 +523,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       best_eval = pe;
     }
   }
+  result.hygiene_after = hygiene_eval(best);
   result.timed_out = s.OutOfTime();
   result.scene = best;
   result.after = Evaluate(best, room, set);  // with paths, for the report

@@ -26,6 +26,9 @@ struct SolveOptions {
   int threads = 1;           // search candidates solved in parallel
   int search_rounds = 6;     // rounds without an accepted move before the search stops
   int search_batch = 4;      // candidate moves per round
+  // solver/hygiene's place in the order: below the file's tiers 1..rank,
+  // above the rest (6: below every tier, never costing a pass).
+  int hygiene_rank = 6;
   // Set (by a signal handler, another thread) to stop the solve at its next
   // time-limit check, as if the time were up: the result is the best layout
   // found so far, whole. Not owned; may be null.
@@ -54,6 +57,10 @@ struct SolveResult {
   double time_s = 0;
   int restarts_used = 0;
   int search_trials = 0, search_accepted = 0;
+  // solver/hygiene's goals (overlap at all, reach at 0.45 and 0.6 m) on the
+  // base geometry before and after its stage, and the moves it kept.
+  Evaluation hygiene_before, hygiene_after;
+  int hygiene_accepted = 0;
   bool timed_out = false;
 };
 

@@ -4,6 +4,16 @@
 
 namespace f2s {
 
+namespace {
+// The hygiene goals' results, short: id, status, detail, offenders.
+Json HygieneJson(const Evaluation& e) {
+  Json out = Json::array();
+  for (const auto& c : e.results)
+    out.push_back({{"id", c.id}, {"status", ToString(c.status)}, {"detail", c.detail}, {"offenders", c.offenders}});
+  return out;
+}
+}  // namespace
+
 Json SolveReportJson(const SolveResult& r, const std::string& scene, const std::string& constraints) {
   Json tiers = Json::array();
   for (const auto& t : r.tiers)
@@ -14,7 +24,9 @@ Json SolveReportJson(const SolveResult& r, const std::string& scene, const std::
   return {{"format", "function2scene/report@1"}, {"scene", scene}, {"constraints", constraints},
           {"method", "solver"}, {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers},
           {"time_s", r.time_s}, {"restarts", r.restarts_used}, {"search_trials", r.search_trials},
-          {"search_accepted", r.search_accepted}, {"timed_out", r.timed_out}};
+          {"search_accepted", r.search_accepted}, {"timed_out", r.timed_out},
+          {"hygiene", {{"before", HygieneJson(r.hygiene_before)}, {"after", HygieneJson(r.hygiene_after)},
+                       {"accepted", r.hygiene_accepted}}}};
 }
 
 std::string SolvedSceneDescription(const Evaluation& e, const ConstraintSet& set) {

@@ -237,6 +237,29 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
       m.description = "clear " + r.id + " of " + (a == t ? "its wall: move " : "") + A.name;
       done = true;
+    } else if (c->kind == "no_overlap" && r.data.contains("pairs") && UniformInt(rng, 3) != 0) {
+      // Part one overlapping pair: the smaller movable item slides straight
+      // out along the least-travel axis (a chair pulled out from under its table).
+      const Json& pairs = r.data["pairs"];
+      if (pairs.empty()) continue;
+      const Json& pr = pairs[UniformInt(rng, int(pairs.size()))];
+      int i = scene.ItemIndex(pr["a"].get<std::string>()), j = scene.ItemIndex(pr["b"].get<std::string>());
+      if (i < 0 || j < 0) continue;
+      i = RootItem(scene, i);
+      j = RootItem(scene, j);
+      const Item &I = scene.furniture[i], &J = scene.furniture[j];
+      double ai = I.dimensions.x() * I.dimensions.z(), aj = J.dimensions.x() * J.dimensions.z();
+      int a = (Movable(I) && (ai <= aj || !Movable(J))) ? i : j, b = a == i ? j : i;
+      if (!Movable(scene.furniture[a]) || a == b) continue;
+      const Item& A = scene.furniture[a];
+      Vec2 out = ConvexSeparation(Footprint(scene.furniture[b]), Footprint(A));
+      if (out.norm() < 1e-9) continue;
+      Vec2 shift = out + 0.02 * out.normalized();
+      Vec2 p(A.location.x() + shift.x(), A.location.z() + shift.y());
+      if (!Fits(m.scene, room, a, p, A.facing, 0.01)) continue;
+      PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
+      m.description = "part " + A.name + " from " + scene.furniture[b].name + " (" + r.id + ")";
+      done = true;
     } else if (!who.empty()) {
       // A path's bottleneck, a clearance zone, a door or window: move one
       // offender out of the way to a free spot nearby.

@@ -85,7 +85,9 @@ TEST(Solver, FlawedDraftEndsWithT1Passing) {
   Evaluation again = Evaluate(r.scene, c.room, c.set);
   EXPECT_TRUE(again.t1_all_pass()) << "the report and a fresh check agree";
   for (const auto& res : again.results)
-    if (res.id == "path") EXPECT_TRUE(res.pass()) << res.detail;
+    if (res.id == "path") {
+      EXPECT_TRUE(res.pass()) << res.detail;
+    }
   for (const auto& it : r.scene.furniture) {
     EXPECT_TRUE(std::isfinite(it.location.x()) && std::isfinite(it.location.z()));
     EXPECT_EQ(it.facing, std::round(it.facing)) << "facings are written as whole degrees";

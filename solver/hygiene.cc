@@ -1,0 +1,23 @@
+#include "solver/hygiene.h"
+
+#include "dsl/constraints_io.h"
+
+namespace f2s {
+
+ConstraintSet HygieneConstraints() {
+  static const char* kText = R"({
+    "format": "function2scene/constraints@1",
+    "constraints": [
+      {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap",
+       "rule": "no two footprints overlap, tucked chairs included"},
+      {"id": "hygiene-reach-0.45", "criterion": "E1", "tier": 2, "kind": "reachable", "min_width_m": 0.45,
+       "rule": "every floor item's use side reachable from the entry at 0.45 m"},
+      {"id": "hygiene-reach-0.6", "criterion": "E1", "tier": 3, "kind": "reachable", "min_width_m": 0.6,
+       "rule": "every floor item's use side reachable from the entry at 0.6 m"}
+    ]
+  })";
+  static const ConstraintSet set = ParseConstraints(Json::parse(kText), "<hygiene>");
+  return set;
+}
+
+}  // namespace f2s
