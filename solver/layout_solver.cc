@@ -363,12 +363,15 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // result does not depend on the thread count.
   int batch = std::max(1, opt.search_batch);
   // Rounds continue while they pay: up to search_rounds without an accepted
-  // move in a row, and never past 85% of the time that is left (the rest is
-  // for rounding, the last polish and the final report's checks).
-  double search_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  // move in a row, and never past 70% of the time that is left (the rest is
+  // for the hygiene stage, rounding, the last polish and the final report's
+  // checks); a round is not begun when the last one would not fit before then.
+  double search_deadline = Seconds(s.start) + 0.7 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  double round_s = 0;
   for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
-                                Seconds(s.start) < search_deadline;
+                                Seconds(s.start) + round_s < search_deadline;
        ++round) {
+    auto round_start = Clock::now();
     auto moves = ProposeMoves(best, room, set, best_eval, &rng, batch);
     if (moves.empty()) break;
     std::vector<Scene> trials(moves.size());
@@ -416,6 +419,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       log("search: " + moves[pick].description + " accepted; numeric passes " + std::to_string(best_eval.numeric_passed()) +
           "/" + std::to_string(best_eval.numeric_total()));
     }
+    round_s = Seconds(round_start);
   }
 
   // solver/hygiene: the lowest priority of all, below every tier of the
@@ -444,24 +448,50 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     return cand.BetterThan(cur);
   };
   double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  round_s = 0;
   for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
-                                Seconds(s.start) < hygiene_deadline;
+                                Seconds(s.start) + round_s < hygiene_deadline;
        ++round) {
+    auto round_start = Clock::now();
     auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
     if (moves.empty()) break;
-    // The first round also tries no move at all: the hygiene terms alone.
-    if (round == 0) moves.insert(moves.begin(), Move{"hygiene terms alone", best});
+    // Every move twice: as made (T1 polished only if it broke), and then
+    // solved with the file's terms and the hygiene terms — the solve can
+    // trade a pass the move alone keeps. The first round also tries the
+    // hygiene terms alone, with no move.
+    std::vector<Move> variants;
+    std::vector<bool> solve;
+    if (round == 0) {
+      variants.push_back(Move{"hygiene terms alone", best});
+      solve.push_back(true);
+    }
+    for (auto& m : moves) {
+      variants.push_back(Move{m.description + " (as moved)", m.scene});
+      solve.push_back(false);
+      variants.push_back(Move{m.description + " (solved)", std::move(m.scene)});
+      solve.push_back(true);
+    }
+    moves = std::move(variants);
     std::vector<Scene> trials(moves.size());
     std::vector<Evaluation> evals(moves.size()), hyg(moves.size());
     auto run = [&](size_t k) {
       Scene t = moves[k].scene;
       Solver::Multipliers local = s.rho;
       std::vector<IterationRecord> trace;
-      s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene);
-      s.SolveWith(&t, 1, 1, 60, &local, &trace);
       EvaluateOptions eo;
       eo.want_paths = false;
-      evals[k] = Evaluate(t, room, set, eo);
+      if (!solve[k]) {
+        ReattachChildren(&t, s.relatives);
+        evals[k] = Evaluate(t, room, set, eo);
+        if (evals[k].tiers[1].failed > 0) {
+          s.SolveWith(&t, 1, 1, 60, &local, &trace);
+          evals[k] = Evaluate(t, room, set, eo);
+        }
+      } else {
+        s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene);
+        s.SolveWith(&t, 1, 1, 60, &local, &trace);
+        evals[k] = Evaluate(t, room, set, eo);
+      }
       hyg[k] = hygiene_eval(t);
       trials[k] = std::move(t);
     };
@@ -503,6 +533,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       log("hygiene: " + moves[pick].description + " accepted; hygiene failures " + std::to_string(pick_hyg.failures[1]) +
           " " + std::to_string(pick_hyg.failures[2]) + " " + std::to_string(pick_hyg.failures[3]));
     }
+    round_s = Seconds(round_start);
   }
 
   // Whole-degree facings, then a final T1 polish if rounding broke anything.

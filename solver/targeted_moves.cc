@@ -252,9 +252,26 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       int a = (Movable(I) && (ai <= aj || !Movable(J))) ? i : j, b = a == i ? j : i;
       if (!Movable(scene.furniture[a]) || a == b) continue;
       const Item& A = scene.furniture[a];
-      Vec2 out = ConvexSeparation(Footprint(scene.furniture[b]), Footprint(A));
+      std::vector<Vec2> fb = Footprint(scene.furniture[b]);
+      Vec2 out = ConvexSeparation(fb, Footprint(A));
       if (out.norm() < 1e-9) continue;
       Vec2 shift = out + 0.02 * out.normalized();
+      // A seat facing what it overlaps is pulled straight back instead, so
+      // that it still faces it (the shortest way out is often sideways).
+      Vec2 front = PoseFromFacing(0, 0, A.facing).front();
+      Vec2 to_b(scene.furniture[b].location.x() - A.location.x(), scene.furniture[b].location.z() - A.location.z());
+      if (A.orientation == Orientation::kDirectional && front.dot(to_b) > 0 && UniformInt(rng, 4) != 0) {
+        auto apart = [&](double t) {
+          Item moved = A;
+          moved.location.x() -= t * front.x();
+          moved.location.z() -= t * front.y();
+          return ConvexPenetration(fb, Footprint(moved)) <= 0;
+        };
+        double lo = 0, hi = A.dimensions.z() + scene.furniture[b].dimensions.z() + scene.furniture[b].dimensions.x();
+        if (!apart(hi)) continue;
+        for (int step = 0; step < 30; ++step) (apart(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+        shift = -(hi + 0.02) * front;
+      }
       Vec2 p(A.location.x() + shift.x(), A.location.z() + shift.y());
       if (!Fits(m.scene, room, a, p, A.facing, 0.01)) continue;
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
