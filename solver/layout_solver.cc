@@ -26,6 +26,24 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// run(0..n-1) on up to `threads` threads, candidate k always on worker
+// k % threads; each writes only its own slot, so results never depend on
+// the thread count.
+template <typename Fn>
+void RunCandidates(size_t n, int threads, const Fn& run) {
+  threads = std::max(1, std::min<int>(threads, int(n)));
+  if (threads == 1) {
+    for (size_t k = 0; k < n; ++k) run(k);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int w = 0; w < threads; ++w)
+    pool.emplace_back([&, w] {
+      for (size_t k = w; k < n; k += threads) run(k);
+    });
+  for (auto& th : pool) th.join();
+}
+
 class TraceCallback : public ceres::IterationCallback {
  public:
   TraceCallback(std::vector<IterationRecord>* out, int tier, int outer) : out_(out), tier_(tier), outer_(outer) {}
@@ -387,17 +405,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       evals[k] = Evaluate(t, room, set, eo);
       trials[k] = std::move(t);
     };
-    int threads = std::max(1, std::min<int>(opt.threads, int(moves.size())));
-    if (threads == 1) {
-      for (size_t k = 0; k < moves.size(); ++k) run(k);
-    } else {
-      std::vector<std::thread> pool;
-      for (int w = 0; w < threads; ++w)
-        pool.emplace_back([&, w] {
-          for (size_t k = w; k < moves.size(); k += threads) run(k);
-        });
-      for (auto& th : pool) th.join();
-    }
+    RunCandidates(moves.size(), opt.threads, run);
     int pick = -1;
     TierScore pick_score = best_score;
     for (size_t k = 0; k < moves.size(); ++k) {
@@ -495,17 +503,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       hyg[k] = hygiene_eval(t);
       trials[k] = std::move(t);
     };
-    int threads = std::max(1, std::min<int>(opt.threads, int(moves.size())));
-    if (threads == 1) {
-      for (size_t k = 0; k < moves.size(); ++k) run(k);
-    } else {
-      std::vector<std::thread> pool;
-      for (int w = 0; w < threads; ++w)
-        pool.emplace_back([&, w] {
-          for (size_t k = w; k < moves.size(); k += threads) run(k);
-        });
-      for (auto& th : pool) th.join();
-    }
+    RunCandidates(moves.size(), opt.threads, run);
     int pick = -1;
     TierScore pick_hyg = TierScore::Of(best_hyg), pick_score = best_score;
     for (size_t k = 0; k < moves.size(); ++k) {

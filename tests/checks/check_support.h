@@ -124,6 +124,13 @@ inline Json Room4(const Json& openings = Json::array()) {
   return rs;
 }
 
+// The 6 x 4 m test room: x in [-3, 3], z in [-2, 2], a door in the west wall at z = 0.
+inline Json Room6x4WithDoor() {
+  Json rs = RectRoomStructure(6.0, 4.0, 0.1);
+  rs.push_back(OpeningEntry("door_main", "door", -3.05, 0, 0.9, 0, 2.1, 90));
+  return rs;
+}
+
 inline const char* StatusName(const f2s::CheckResult& r) { return f2s::ToString(r.status); }
 
 }  // namespace f2s_test

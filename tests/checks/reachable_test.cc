@@ -10,19 +10,13 @@ namespace {
 
 using namespace f2s_test;
 
-Json RoomWithDoor() {
-  Json rs = RectRoomStructure(6.0, 4.0, 0.1);
-  rs.push_back(OpeningEntry("door_main", "door", -3.05, 0, 0.9, 0, 2.1, 90));
-  return rs;
-}
-
 Json Reach(double width = 0.6) { return Json{{"criterion", "E1"}, {"kind", "reachable"}, {"min_width_m", width}}; }
 
 // A bookshelf against the north wall, its front (facing 180: +z) to the room.
 Json Bookshelf() { return Floor("bookshelf", 2.0, -1.825, 1.0, 0.35, 1.8, 180); }
 
 TEST(Reachable, OpenRoomEveryItemReachable) {
-  Json scene = SceneJson(RoomWithDoor(), Json::array({Bookshelf(), Floor("armchair", 0, 0.5, 0.8, 0.8, 0.8, 0)}));
+  Json scene = SceneJson(Room6x4WithDoor(), Json::array({Bookshelf(), Floor("armchair", 0, 0.5, 0.8, 0.8, 0.8, 0)}));
   CheckResult r = CheckOne(scene, Reach());
   EXPECT_TRUE(r.pass()) << r.detail;
   EXPECT_EQ(r.measured, 0.0);
@@ -41,7 +35,7 @@ TEST(Reachable, ANarrowGapInFrontOfTheShelfMakesItUnreachable) {
   // A block from x = -0.5 to the east wall, z in [-1.25, 0]: 0.40 m left in
   // front of the shelf's face (z = -1.65), less than a 0.6 m disc needs.
   Json block = Floor("block", 1.25, -0.625, 3.5, 1.25, 0.8, 180);
-  Json scene = SceneJson(RoomWithDoor(), Json::array({Bookshelf(), block}));
+  Json scene = SceneJson(Room6x4WithDoor(), Json::array({Bookshelf(), block}));
   CheckResult r = CheckOne(scene, Reach(0.6));
   EXPECT_TRUE(r.fail());
   EXPECT_EQ(r.measured, 1.0);
@@ -51,18 +45,20 @@ TEST(Reachable, ANarrowGapInFrontOfTheShelfMakesItUnreachable) {
   EXPECT_THAT(r.offenders, UnorderedElementsAre("bookshelf", "block"));
   EXPECT_EQ(r.data["blockers"], Json::array({"block"}));
   // With 0.70 m left (the block from z = -0.95), a 0.6 m disc gets there.
-  Json wider = SceneJson(RoomWithDoor(), Json::array({Bookshelf(), Floor("block", 1.25, -0.475, 3.5, 0.95, 0.8, 180)}));
+  Json wider = SceneJson(Room6x4WithDoor(), Json::array({Bookshelf(), Floor("block", 1.25, -0.475, 3.5, 0.95, 0.8, 180)}));
   EXPECT_TRUE(CheckOne(wider, Reach(0.6)).pass());
   // The block itself is reached from its open sides.
   for (const auto& it : r.data["items"])
-    if (it["item"] == "block") EXPECT_TRUE(it["reachable"].get<bool>());
+    if (it["item"] == "block") {
+      EXPECT_TRUE(it["reachable"].get<bool>());
+    }
 }
 
 TEST(Reachable, SeatsAreReachedFromAnySideStorageOnlyFromItsFront) {
   // Both face the north wall (facing 0: -z) with their fronts 5 cm from it.
   Json chair = Floor("chair", -1.0, -1.7, 0.5, 0.5, 0.9, 0);
   Json cabinet = Floor("cabinet", 1.5, -1.7, 0.8, 0.5, 0.9, 0);
-  CheckResult r = CheckOne(SceneJson(RoomWithDoor(), Json::array({chair, cabinet})), Reach());
+  CheckResult r = CheckOne(SceneJson(Room6x4WithDoor(), Json::array({chair, cabinet})), Reach());
   EXPECT_TRUE(r.fail());
   EXPECT_EQ(r.measured, 1.0);
   EXPECT_EQ(r.offenders.front(), "cabinet");  // the wall is its only blocker
@@ -78,7 +74,7 @@ TEST(Reachable, FromAnotherEndAndWithoutADoor) {
   // Rugs and wall items are not targets: nothing to reach.
   Json rug = Floor("rug", 0, 0, 2, 1.5, 0.01, 180);
   Json tv = Placed("wall", "tv", 0, 1.4, -1.97, 1.2, 0.7, 0.06, 180);
-  EXPECT_EQ(CheckOne(SceneJson(RoomWithDoor(), Json::array({rug, tv})), Reach()).status, CheckStatus::kSkipped);
+  EXPECT_EQ(CheckOne(SceneJson(Room6x4WithDoor(), Json::array({rug, tv})), Reach()).status, CheckStatus::kSkipped);
 }
 
 TEST(Reachable, NotAddedImplicitly) {

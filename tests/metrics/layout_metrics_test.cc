@@ -11,14 +11,8 @@ namespace {
 
 using namespace f2s_test;
 
-Json RoomWithDoor() {
-  Json rs = RectRoomStructure(6.0, 4.0, 0.1);
-  rs.push_back(OpeningEntry("door_main", "door", -3.05, 0, 0.9, 0, 2.1, 90));
-  return rs;
-}
-
 LayoutMetrics Measure(const Json& furniture, LayoutMetricsOptions o = {}) {
-  Scene scene = SceneFromJson(SceneJson(RoomWithDoor(), furniture), "test.scene.json");
+  Scene scene = SceneFromJson(SceneJson(Room6x4WithDoor(), furniture), "test.scene.json");
   RoomModel room = BuildRoom(scene, "test.scene.json");
   return ComputeLayoutMetrics(scene, room, o);
 }

@@ -134,6 +134,48 @@ TEST(Solver, ReachabilityOpensTheWayToABoxedInShelf) {
   EXPECT_TRUE(reach(r.after).pass()) << reach(r.after).detail;
 }
 
+// The hygiene stage (solver/hygiene.h): what no constraint asks for.
+CheckResult HygieneResult(const Evaluation& e, const std::string& id) {
+  for (const auto& r : e.results)
+    if (r.id == id) return r;
+  return CheckResult{};
+}
+
+TEST(Solver, HygieneUntucksAChairNothingNeedsUnderTheDesk) {
+  // The file allows the chair under the desk; nothing else asks for it.
+  Json cons = Json::array({{{"id", "in"}, {"criterion", "S1"}, {"kind", "inside_room"}},
+                           {{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"},
+                            {"allow", Json::array({Json::array({"desk", "chair"})})}}});
+  Case c = MakeCase(4.0, 3.5, {{"desk", 0.0, -1.4, 1.4, 0.7, 180}, {"chair", 0.0, -1.2, 0.5, 0.5, 0}}, cons);
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-no-overlap").fail());
+  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-no-overlap").pass())
+      << HygieneResult(r.hygiene_after, "hygiene-no-overlap").detail;
+  EXPECT_GT(r.hygiene_accepted, 0);
+  EXPECT_EQ(r.after.numeric_passed(), r.after.numeric_total());
+}
+
+TEST(Solver, HygieneOpensTheWayToACutOffCabinetWithoutCostingAPass) {
+  // The cabinet's front is cut off by the sofa (as in the test above), but
+  // the file has no reachable constraint: the hygiene stage opens it anyway.
+  Case c = MakeCase(4.0, 3.5, {{"cabinet", 0.5, -1.5, 1.0, 0.5, 180}, {"sofa", 0.5, -0.7, 2.0, 0.9, 180}},
+                    BasicConstraints());
+  c.scene.furniture[0].category = "storage";
+  c.scene.furniture[1].category = "sofa";
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_EQ(before.numeric_passed(), before.numeric_total());
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_EQ(r.after.numeric_passed(), r.after.numeric_total());
+  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-reach-0.45").fail());
+  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-reach-0.6").pass())
+      << HygieneResult(r.hygiene_after, "hygiene-reach-0.6").detail;
+}
+
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
