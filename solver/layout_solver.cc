@@ -430,17 +430,22 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     round_s = Seconds(round_start);
   }
 
-  // solver/hygiene: the lowest priority of all, below every tier of the
-  // file. Overlaps the file allows, items cut off from the entry: moves aimed
-  // at them, each polished by a T1 solve, kept only when no tier of the
-  // file loses a pass (and the input stays beaten).
+  // solver/hygiene: below the file's tiers 1..hygiene_rank (by default all
+  // of them). Overlaps the file allows, items cut off from the entry: moves
+  // aimed at them, kept only when those tiers keep their pass counts (and
+  // the input stays beaten).
   const ConstraintSet hygiene = HygieneConstraints();
   auto hygiene_eval = [&](const Scene& sc) {
     EvaluateOptions eo;
     eo.want_paths = false;
     return Evaluate(sc, room, hygiene, eo);
   };
+  auto hygiene_start = Clock::now();
   Evaluation best_hyg = hygiene_eval(best);
+  (void)s.Eval(best);
+  // A first round checks every candidate twice over (the file and hygiene):
+  // not begun when that alone would pass the deadline (large rooms).
+  double first_round_s = (2 * batch + 1) * Seconds(hygiene_start);
   result.hygiene_before = best_hyg;
   const TierScore input_score = TierScore::Of(result.before);
   // Hygiene ranks below the file's tiers 1..rank (pass counts) and above
@@ -456,7 +461,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     return cand.BetterThan(cur);
   };
   double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
-  round_s = 0;
+  round_s = first_round_s;
   for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
                                 Seconds(s.start) + round_s < hygiene_deadline;
        ++round) {
