@@ -100,6 +100,7 @@ CheckResult CheckReachable(const Constraint& c, const CheckContext& ctx) {
   // any of them (one bisection for all), offenders too, so that moving
   // them is tried as well as moving the targets.
   Json blockers = Json::array();
+  Json bottleneck = nullptr;
   if (unreachable > 0) {
     ClearanceReport rep = ctx.Clearance().Analyze(from, cut_off, w, false);
     for (int id : rep.bottleneck_ids)
@@ -107,6 +108,7 @@ CheckResult CheckReachable(const Constraint& c, const CheckContext& ctx) {
         AddOffender(&r, ctx.Name(id));
         blockers.push_back(ctx.Name(id));
       }
+    bottleneck = {rep.bottleneck.x(), rep.bottleneck.y()};
   }
   if (items.empty()) {
     r.status = CheckStatus::kSkipped;
@@ -117,6 +119,10 @@ CheckResult CheckReachable(const Constraint& c, const CheckContext& ctx) {
   r.failure_units = std::max(1, unreachable);
   r.unit = "items";
   r.data = {{"items", items}, {"min_width_m", w}, {"blockers", blockers}};
+  if (unreachable > 0) {
+    // Where the widest way to the cut-off items narrows.
+    r.data["bottleneck"] = bottleneck;
+  }
   r.detail = unreachable == 0 ? "all " + std::to_string(items.size()) + " items reachable at " + Fmt(w) + " m"
                               : std::to_string(unreachable) + " of " + std::to_string(items.size()) +
                                     " items unreachable at " + Fmt(w) + " m";

@@ -9,6 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 
 namespace f2s {
 
@@ -22,6 +26,43 @@ using CPolygonSet = CGAL::Polygon_set_2<K>;
 
 double Cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Exact Booleans are the costliest step of the checks and the solver's
+// surrogates, and the same inputs recur: a surrogate built from a layout is
+// checked again on it, and a search candidate leaves most neighbourhoods as
+// they were. Results are memoized by the exact bytes of their inputs, so a
+// hit returns what the computation would; the table is emptied whole when
+// full. Shared by threads, behind a mutex.
+template <typename Result>
+class Memo {
+ public:
+  bool Find(const std::string& key, Result* out) {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = table_.find(key);
+    if (it == table_.end()) return false;
+    *out = it->second;
+    return true;
+  }
+  void Store(const std::string& key, const Result& r) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (table_.size() >= kCapacity) table_.clear();
+    table_.emplace(key, r);
+  }
+
+ private:
+  static constexpr size_t kCapacity = 1 << 13;
+  std::mutex mu_;
+  std::unordered_map<std::string, Result> table_;
+};
+
+void AppendBytes(std::string* key, const std::vector<Vec2>& pts) {
+  size_t n = pts.size();
+  key->append(reinterpret_cast<const char*>(&n), sizeof n);
+  for (const auto& p : pts) {
+    double xy[2] = {p.x(), p.y()};
+    key->append(reinterpret_cast<const char*>(xy), sizeof xy);
+  }
 }
 
 bool ToCgal(const std::vector<Vec2>& pts, CPolygon* out) {
@@ -170,6 +211,19 @@ ConvexPolygon DiscPolygon(const Vec2& c, double r, int sides) {
 }
 
 FreeRegion FreeArea(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
+  static Memo<FreeRegion> memo;
+  std::string key;
+  AppendBytes(&key, floor.vertices());
+  AppendBytes(&key, region);
+  for (const auto& o : obstacles) AppendBytes(&key, o);
+  FreeRegion out;
+  if (memo.Find(key, &out)) return out;
+  out = FreeAreaUncached(floor, region, obstacles);
+  memo.Store(key, out);
+  return out;
+}
+
+FreeRegion FreeAreaUncached(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
   FreeRegion out;
   CPolygon f;
   if (!ToCgal(floor.vertices(), &f)) return out;
@@ -195,6 +249,22 @@ FreeRegion FreeArea(const Polygon& floor, const ConvexPolygon& region, const std
 
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region) {
+  static Memo<FreeRectangle> memo;
+  std::string key;
+  double params[3] = {angle, hw, hd};
+  key.append(reinterpret_cast<const char*>(params), sizeof params);
+  AppendBytes(&key, floor.vertices());
+  AppendBytes(&key, center_region);
+  for (const auto& o : obstacles) AppendBytes(&key, o);
+  FreeRectangle out;
+  if (memo.Find(key, &out)) return out;
+  out = FindFreeRectangleUncached(floor, obstacles, angle, hw, hd, center_region);
+  memo.Store(key, out);
+  return out;
+}
+
+FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
+                                        double hw, double hd, const ConvexPolygon& center_region) {
   FreeRectangle out;
   out.angle = angle;
   // The rectangle centred at the origin, in world orientation.

@@ -30,8 +30,15 @@ struct FreeRectangle {
 // the floor, disjoint from every obstacle, with its centre in
 // `center_region` (convex)? Exact: the feasible centres are the floor minus
 // the Minkowski sums of the boundary edges and obstacles with the rectangle.
+// Both are memoized by their exact inputs (a hit returns what the
+// computation would).
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region);
+
+// The same without the memo (tests compare the two).
+FreeRegion FreeAreaUncached(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
+FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
+                                        double hw, double hd, const ConvexPolygon& center_region);
 
 // Convex hull (CCW) of a point set.
 ConvexPolygon ConvexHull(std::vector<Vec2> points);

@@ -456,8 +456,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if (input_score.BetterThan(cand)) return false;
     for (int t = 1; t <= rank; ++t)
       if (cand.failures[t] != cur.failures[t]) return cand.failures[t] < cur.failures[t];
-    if (cand_hyg.BetterThan(cur_hyg, 3)) return true;
-    if (cur_hyg.BetterThan(cand_hyg, 3)) return false;
+    if (cand_hyg.BetterThan(cur_hyg, kHygieneTiers)) return true;
+    if (cur_hyg.BetterThan(cand_hyg, kHygieneTiers)) return false;
     return cand.BetterThan(cur);
   };
   double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
@@ -467,6 +467,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
        ++round) {
     auto round_start = Clock::now();
     auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
+    // Moves for the file's failures too, under the same order: what a
+    // hygiene move cost a tier ranked below it may be won back.
+    for (auto& m : ProposeMoves(best, room, set, best_eval, &rng, std::max(1, batch / 2))) moves.push_back(std::move(m));
     if (moves.empty()) break;
     // Every move twice: as made (T1 polished only if it broke), and then
     // solved with the file's terms and the hygiene terms — the solve can
@@ -516,8 +519,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
         std::string f;
         for (int t = 1; t <= 6; ++t) f += " " + std::to_string(u.failures[t]);
-        log("  hygiene candidate " + moves[k].description + ": hygiene fails " + std::to_string(h.failures[1]) + " " +
-            std::to_string(h.failures[2]) + " " + std::to_string(h.failures[3]) + ", tiers" + f);
+        std::string g;
+        for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(h.failures[t]);
+        log("  hygiene candidate " + moves[k].description + ": hygiene fails" + g + ", tiers" + f);
       }
       if (hygiene_better(u, h, pick_score, pick_hyg)) {
         pick = int(k);
@@ -533,8 +537,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       best_score = TierScore::Of(best_eval);
       best_hyg = hyg[pick];
       result.hygiene_accepted++;
-      log("hygiene: " + moves[pick].description + " accepted; hygiene failures " + std::to_string(pick_hyg.failures[1]) +
-          " " + std::to_string(pick_hyg.failures[2]) + " " + std::to_string(pick_hyg.failures[3]));
+      std::string g;
+      for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(pick_hyg.failures[t]);
+      log("hygiene: " + moves[pick].description + " accepted; hygiene failures" + g);
     }
     round_s = Seconds(round_start);
   }

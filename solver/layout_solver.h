@@ -57,7 +57,7 @@ struct SolveResult {
   double time_s = 0;
   int restarts_used = 0;
   int search_trials = 0, search_accepted = 0;
-  // solver/hygiene's goals (overlap at all, reach at 0.45 and 0.6 m) on the
+  // solver/hygiene's goals (overlap at all, reach at 0.52 and 0.62 m) on the
   // base geometry before and after its stage, and the moves it kept.
   Evaluation hygiene_before, hygiene_after;
   int hygiene_accepted = 0;

@@ -277,6 +277,49 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
       m.description = "part " + A.name + " from " + scene.furniture[b].name + " (" + r.id + ")";
       done = true;
+    } else if (c->kind == "reachable" && r.data.contains("bottleneck") && r.data["blockers"].size() > 0 &&
+               UniformInt(rng, 3) != 0) {
+      // Widen the way to the cut-off items where it narrows: a blocker at the
+      // bottleneck pushed straight away from it, 10 to 40 cm.
+      const Json& bl = r.data["blockers"];
+      int a = scene.ItemIndex(bl[UniformInt(rng, int(bl.size()))].get<std::string>());
+      if (a < 0) continue;
+      a = RootItem(scene, a);
+      if (!Movable(scene.furniture[a])) continue;
+      const Item& A = scene.furniture[a];
+      Vec2 neck(r.data["bottleneck"][0].get<double>(), r.data["bottleneck"][1].get<double>());
+      Vec2 away = Centroid(Footprint(A)) - neck;
+      if (away.norm() < 1e-9) continue;
+      double step = Uniform(rng, 0.1, 0.4);
+      Vec2 p = Vec2(A.location.x(), A.location.z()) + step * away.normalized();
+      if (!Fits(m.scene, room, a, p, A.facing, 0.01)) continue;
+      PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
+      m.description = "widen the way past " + A.name + " (" + r.id + ")";
+      done = true;
+    } else if (c->kind == "door_approach_clear" && !who.empty() && UniformInt(rng, 3) != 0) {
+      // Push an intruder straight out of the approach box it sits in.
+      int a = who[UniformInt(rng, int(who.size()))];
+      const Item& A = scene.furniture[a];
+      std::vector<Vec2> fp = Footprint(A);
+      Vec2 shift = Vec2::Zero();
+      for (const auto& o : room.openings) {
+        if (o.kind != OpeningKind::kDoor) continue;
+        if (c->HasSel("doors") && std::none_of(c->Sel("doors").begin(), c->Sel("doors").end(),
+                                               [&](const Selector& d) { return d.name == o.name; }))
+          continue;
+        double width = c->HasNum("width_m") ? c->Num("width_m") : o.width;
+        std::vector<Vec2> box = BoxPolygon(room.OpeningFrontBox(o, c->Num("depth_m"), width));
+        if (ConvexPenetration(box, fp) <= 1e-4) continue;
+        Vec2 out = ConvexSeparation(box, fp);
+        shift = out + 0.03 * out.normalized();
+        break;
+      }
+      if (shift.norm() < 1e-9) continue;
+      Vec2 p(A.location.x() + shift.x(), A.location.z() + shift.y());
+      if (!Fits(m.scene, room, a, p, A.facing, 0.01)) continue;
+      PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
+      m.description = "clear the way in from the door of " + A.name + " (" + r.id + ")";
+      done = true;
     } else if (!who.empty()) {
       // A path's bottleneck, a clearance zone, a door or window: move one
       // offender out of the way to a free spot nearby.

@@ -44,6 +44,11 @@ TEST(Reachable, ANarrowGapInFrontOfTheShelfMakesItUnreachable) {
   // The shelf, then what cuts it off: the block (and the wall) at the gap.
   EXPECT_THAT(r.offenders, UnorderedElementsAre("bookshelf", "block"));
   EXPECT_EQ(r.data["blockers"], Json::array({"block"}));
+  // Where the way narrows: in the 0.40 m gap between shelf and block.
+  ASSERT_TRUE(r.data.contains("bottleneck"));
+  double bz = r.data["bottleneck"][1].get<double>();
+  EXPECT_GE(bz, -1.66);
+  EXPECT_LE(bz, -1.24);
   // With 0.70 m left (the block from z = -0.95), a 0.6 m disc gets there.
   Json wider = SceneJson(Room6x4WithDoor(), Json::array({Bookshelf(), Floor("block", 1.25, -0.475, 3.5, 0.95, 0.8, 180)}));
   EXPECT_TRUE(CheckOne(wider, Reach(0.6)).pass());

@@ -171,9 +171,9 @@ TEST(Solver, HygieneOpensTheWayToACutOffCabinetWithoutCostingAPass) {
   opt.time_limit_s = 20;
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_EQ(r.after.numeric_passed(), r.after.numeric_total());
-  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-reach-0.45").fail());
-  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-reach-0.6").pass())
-      << HygieneResult(r.hygiene_after, "hygiene-reach-0.6").detail;
+  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-reach-0.52").fail());
+  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-reach-0.62").pass())
+      << HygieneResult(r.hygiene_after, "hygiene-reach-0.62").detail;
 }
 
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
