@@ -12,6 +12,7 @@
 
 #include "checks/check_util.h"
 #include "cli/commands.h"
+#include "solver/layout_solver.h"
 #include "cli/llm_options.h"
 #include "dsl/input_error.h"
 #include "render/html_report.h"
@@ -24,7 +25,7 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
   struct Opts {
     std::vector<std::string> dirs;
     std::string out = "results", replay, record;
-    int seeds = 1, threads = 1, per_constraint = 12, max_iterations = 2000;
+    int seeds = 1, threads = DefaultSolverThreads(), per_constraint = 12, max_iterations = 2000;
     double time_limit = 30;
     bool policy_llm = false, no_html = false, quiet = false;
     llm::LlmOverrides llm;
@@ -34,7 +35,7 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
   cmd->add_option("--seeds", o->seeds, "solver seeds 1..K per case (default 1)")->check(CLI::Range(1, 100));
   cmd->add_option("-o,--output", o->out, "results directory (default results/)");
   cmd->add_option("--time-limit", o->time_limit, "solver seconds per run (default 30)")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", o->threads, "solver worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", o->threads, "solver worker threads (default: the machine's cores, at most 4; the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--max-per-constraint", o->per_constraint, "repair actions per (constraint, mode) (default 12)")
       ->check(CLI::Range(0, 10000));
   cmd->add_option("--max-iterations", o->max_iterations, "repair actions per run (default 2000)")->check(CLI::Range(0, 1000000));

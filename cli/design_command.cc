@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/llm_options.h"
 #include "design/design.h"
+#include "solver/layout_solver.h"
 #include "dsl/input_error.h"
 
 namespace f2s::cli {
@@ -20,7 +21,7 @@ void RegisterDesign(CLI::App& app, int* exit_code) {
     bool pause = false, quiet = false;
     int repair_rounds = 1;
     unsigned seed = 1;
-    int threads = 1;
+    int threads = DefaultSolverThreads();
     double time_limit = 30;
     llm::LlmOverrides llm;
   };
@@ -38,7 +39,7 @@ void RegisterDesign(CLI::App& app, int* exit_code) {
   cmd->add_option("--repair-rounds", a->repair_rounds, "round trips that send validation errors back (default 1)")
       ->check(CLI::Range(0, 5));
   cmd->add_option("--seed", a->seed, "solver seed (same seed, same layout)");
-  cmd->add_option("--threads", a->threads, "solver threads (the result does not depend on it)")->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", a->threads, "solver threads (default: the machine's cores, at most 4; the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--time-limit", a->time_limit, "solver seconds (default 30)")->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", a->quiet, "no solver progress on stderr");
   AddLlmOptions(cmd, &a->llm);

@@ -72,7 +72,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   struct Opts {
     std::string scene, constraints, out, report, trace, html;
     unsigned seed = 1;
-    int threads = 1;
+    int threads = DefaultSolverThreads();
     int hygiene_rank = 6;
     double time_limit = 30;
     bool quiet = false;
@@ -85,7 +85,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("-o,--output", o->out, "solved scene file")->required();
   cmd->add_option("--report", o->report, "before/after report (JSON)");
   cmd->add_option("--seed", o->seed, "random seed for restarts (same seed, same output)");
-  cmd->add_option("--threads", o->threads, "worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", o->threads, "worker threads (default: the machine's cores, at most 4; the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--time-limit", o->time_limit, "seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--hygiene-rank", o->hygiene_rank,
                   "rank overlap-free and reachable layouts (docs/solver.md \"Hygiene\") below the file's tiers 1..N "

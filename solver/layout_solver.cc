@@ -570,4 +570,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   return result;
 }
 
+int DefaultSolverThreads() {
+  unsigned n = std::thread::hardware_concurrency();
+  return int(std::clamp(n == 0 ? 1u : n, 1u, 4u));
+}
+
 }  // namespace f2s

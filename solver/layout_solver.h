@@ -66,4 +66,9 @@ struct SolveResult {
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& options);
 
+// The command line's default for `threads`: the machine's cores, at most 4
+// (a batch holds 4-9 candidates). The result does not depend on it; how much
+// search fits in the time limit does.
+int DefaultSolverThreads();
+
 }  // namespace f2s
