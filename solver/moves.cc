@@ -45,7 +45,26 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
     int i = items[UniformInt(rng, int(items.size()))];
     const Item& it = scene.furniture[i];
     Move m{"", scene};
-    int kind = UniformInt(rng, 4);
+    int kind = UniformInt(rng, 5);
+    // Square up: an item askew to its nearest wall turned to the nearest
+    // quarter of it (Ceres keeps an angle the terms hold it at, and a
+    // diagonal bed closes a room).
+    if (kind == 4 && !room.walls.empty() && it.orientation != Orientation::kSymmetric &&
+        it.placement.kind == PlacementKind::kFloor) {
+      int w = room.NearestWall(Vec2(it.location.x(), it.location.z()));
+      double ref = room.walls[std::max(0, w)].facing, best = it.facing, err = 1e9;
+      for (int q = 0; q < 4; ++q) {
+        double f = NormalizeBearing(ref + 90.0 * q);
+        if (AngleDiffDeg(f, it.facing) < err) { err = AngleDiffDeg(f, it.facing); best = f; }
+      }
+      if (err > 1.0) {
+        PlaceItem(&m.scene, i, it.location.x(), it.location.z(), best);
+        m.description = "square up " + it.name;
+        moves.push_back(std::move(m));
+        continue;
+      }
+      kind = 3;
+    }
     bool wall_item = it.placement.kind == PlacementKind::kWall || against_wall.count(it.name) ||
                      it.category == "storage" || it.category == "bed" || it.category == "desk" || it.category == "sofa";
     if (kind == 0 && wall_item && !room.walls.empty()) {
