@@ -4,10 +4,8 @@
 
 namespace f2s {
 
-ConstraintSet HygieneConstraints() {
-  static const char* kText = R"({
-    "format": "function2scene/constraints@1",
-    "constraints": [
+ConstraintSet HygieneConstraints(const RoomModel& room) {
+  Json constraints = Json::parse(R"([
       {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap",
        "rule": "no two footprints overlap, tucked chairs included"},
       {"id": "hygiene-reach-0.52", "criterion": "E1", "tier": 2, "kind": "reachable", "min_width_m": 0.52,
@@ -16,10 +14,18 @@ ConstraintSet HygieneConstraints() {
        "rule": "the floor 1.2 m straight in from every door is clear"},
       {"id": "hygiene-reach-0.62", "criterion": "E1", "tier": 4, "kind": "reachable", "min_width_m": 0.62,
        "rule": "every floor item's use side reachable from the entry at 0.62 m"}
-    ]
-  })";
-  static const ConstraintSet set = ParseConstraints(Json::parse(kText), "<hygiene>");
-  return set;
+  ])");
+  // Every other door and open threshold reachable from the entry (the
+  // main door, else the first), with the items.
+  const Opening* entry = nullptr;
+  for (const auto& o : room.openings)
+    if (o.kind == OpeningKind::kDoor && (!entry || (o.main && !entry->main))) entry = &o;
+  for (const auto& o : room.openings)
+    if (entry && &o != entry && (o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kOpening))
+      constraints.push_back({{"id", "hygiene-door-" + o.name}, {"criterion", "E1"}, {"tier", 2},
+                             {"kind", "path_clearance"}, {"from", "door:" + entry->name}, {"to", "door:" + o.name},
+                             {"min_width_m", 0.52}, {"rule", "the other doors reachable from the entry at 0.52 m"}});
+  return ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "<hygiene>");
 }
 
 }  // namespace f2s

@@ -11,12 +11,15 @@
 // below the file's tiers 1..hygiene_rank (by default all of them)
 // (docs/solver.md "Hygiene").
 #include "dsl/constraints.h"
+#include "dsl/room.h"
 
 namespace f2s {
 
 // The hygiene goals as a constraint set of their own, tiers 1-4 in the
-// order above, on the scene's base geometry (one implicit mode).
-ConstraintSet HygieneConstraints();
+// order above, on the scene's base geometry (one implicit mode); with the
+// items at tier 2, every other door and open threshold of `room` reachable
+// from the entry at 0.52 m.
+ConstraintSet HygieneConstraints(const RoomModel& room);
 constexpr int kHygieneTiers = 4;
 
 }  // namespace f2s

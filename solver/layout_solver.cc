@@ -434,7 +434,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // of them). Overlaps the file allows, items cut off from the entry: moves
   // aimed at them, kept only when those tiers keep their pass counts (and
   // the input stays beaten).
-  const ConstraintSet hygiene = HygieneConstraints();
+  const ConstraintSet hygiene = HygieneConstraints(room);
   auto hygiene_eval = [&](const Scene& sc) {
     EvaluateOptions eo;
     eo.want_paths = false;
