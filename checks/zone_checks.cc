@@ -19,31 +19,52 @@ namespace {
 // rectangle passes the exact containment, overlap and distance tests. A
 // witness proves the zone free; only without one does the exact polygon
 // construction decide (it also proves infeasibility).
+// Lattice offsets within `n` steps, nearest first (ties in lattice order),
+// built once per size and thread: the sort was a tenth of a solve.
+const std::vector<std::pair<double, Vec2>>& SortedLattice(int n, double step) {
+  thread_local std::map<int, std::vector<std::pair<double, Vec2>>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  std::vector<std::pair<double, Vec2>> cand;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      Vec2 o(i * step, j * step);
+      if (o.norm() <= n * step) cand.emplace_back(o.norm(), o);
+    }
+  std::stable_sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (cand.size() > 1500) cand.resize(1500);
+  return cache.emplace(n, std::move(cand)).first->second;
+}
+
 bool FindWitness(const Box& anchor, double angle, double hw, double hd, double max_distance,
                  const std::vector<ConvexPolygon>& obstacles, const Polygon& floor, Vec2* center) {
   std::vector<Vec2> anchor_poly = BoxPolygon(anchor);
-  double reach = std::hypot(anchor.half_w, anchor.half_d) + max_distance + std::hypot(hw, hd);
-  std::vector<std::pair<double, Vec2>> cand;
+  double anchor_r = std::hypot(anchor.half_w, anchor.half_d), rect_r = std::hypot(hw, hd);
+  double reach = anchor_r + max_distance + rect_r;
   const double step = 0.1;
   int n = int(std::ceil(reach / step));
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j) {
-      Vec2 c = anchor.pose.center() + Vec2(i * step, j * step);
-      if ((c - anchor.pose.center()).norm() > reach) continue;
-      cand.emplace_back((c - anchor.pose.center()).norm(), c);
-    }
-  std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (cand.size() > 1500) cand.resize(1500);
+  // Bounding circles of the obstacles: most are far from any one candidate.
+  std::vector<std::pair<Vec2, double>> circles;
+  for (const auto& o : obstacles) {
+    Vec2 c = Vec2::Zero();
+    for (const auto& p : o) c += p;
+    c /= double(std::max<size_t>(1, o.size()));
+    double r = 0;
+    for (const auto& p : o) r = std::max(r, (p - c).norm());
+    circles.emplace_back(c, r);
+  }
   // Centres closer to the anchor than both inscribed radii overlap it.
   double skip = std::min(anchor.half_w, anchor.half_d) + std::min(hw, hd);
-  for (const auto& [dist, c] : cand) {
-    if (dist < skip) continue;
+  for (const auto& [dist, offset] : SortedLattice(n, step)) {
+    if (dist < skip || dist > reach) continue;
+    Vec2 c = anchor.pose.center() + offset;
     Box rect{Pose2<double>{c.x(), c.y(), -angle}, hw, hd};
     if (BoxBoxPenetration(rect, anchor) > 0) continue;
     auto poly = BoxPolygon(rect);
     bool ok = true;
-    for (const auto& o : obstacles)
-      if (ConvexPenetration<double>(poly, o) > 0) { ok = false; break; }
+    for (size_t k = 0; k < obstacles.size() && ok; ++k)
+      if ((circles[k].first - c).norm() < circles[k].second + rect_r && ConvexPenetration<double>(poly, obstacles[k]) > 0)
+        ok = false;
     if (!ok || BoxOutsideDepth(rect, floor) > 0 || ConvexConvexDistance(poly, anchor_poly) > max_distance) continue;
     *center = c;
     return true;
