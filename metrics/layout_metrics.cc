@@ -86,7 +86,11 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
   // Navigability on a raster: where the agent's centre fits, and which of
   // that it reaches from the entry door's approach.
   const double r = 0.5 * opt.agent_width;
-  OccupancyGrid grid(room.floor, obstacles, opt.cell);
+  // At most 4 million cells: a hall of 40 x 40 m gets 2 cm, larger floors coarser ones.
+  Vec2 lo, hi;
+  room.floor.BoundingBox(&lo, &hi);
+  m.cell_m = std::max(opt.cell, std::sqrt((hi.x() - lo.x() + 0.1) * (hi.y() - lo.y() + 0.1) / 4e6));
+  OccupancyGrid grid(room.floor, obstacles, m.cell_m);
   int free_cells = 0;
   for (int k = 0; k < grid.nx() * grid.nz(); ++k) free_cells += grid.Free(k);
   m.free_area_m2 = free_cells * grid.cell_area();
@@ -96,7 +100,7 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
   std::vector<uint8_t> reached;
   if (entry) {
     m.entry = entry->name;
-    reached = grid.Reach({room.ApproachPoint(*entry, r + 2 * opt.cell)}, r, std::max(r, 0.5 * entry->width));
+    reached = grid.Reach({room.ApproachPoint(*entry, r + 2 * m.cell_m)}, r, std::max(r, 0.5 * entry->width));
   } else {
     // No door: the largest region the agent can stand in.
     std::vector<uint8_t> seen(size_t(grid.nx()) * grid.nz(), 0);
@@ -168,7 +172,7 @@ Json ToJson(const LayoutMetrics& m, const LayoutMetricsOptions& opt) {
     access.push_back(j);
   }
   Json j = {{"agent_width_m", opt.agent_width},
-            {"cell_m", opt.cell},
+            {"cell_m", m.cell_m},
             {"tolerance_m", opt.tolerance},
             {"items", m.items},
             {"floor_items", m.floor_items},

@@ -38,6 +38,7 @@ struct LayoutMetrics {
   struct SwingBlock { std::string door, item; double depth_m; };
   std::vector<SwingBlock> door_swings_blocked;  // obstacles inside a hinged door's swing
   std::string entry;                            // the door navigation starts from ("" if none)
+  double cell_m = 0;                            // raster cell used (the option's, coarser past 4M cells)
   double free_area_m2 = 0;                      // floor not covered by obstacles
   double standable_area_m2 = 0;                 // where the agent's centre fits
   double reachable_area_m2 = 0;                 // ... and can get to from the entry

@@ -111,6 +111,19 @@ TEST(LayoutMetrics, APartitionCutsOffTheFarSide) {
     }
 }
 
+TEST(LayoutMetrics, AHugeFloorGetsACoarserRaster) {
+  // 80 x 80 m at 2 cm would be 16 million cells; at most 4 million are used.
+  Json rs = RectRoomStructure(80.0, 80.0, 0.1);
+  rs.push_back(OpeningEntry("door_main", "door", -40.05, 0, 0.9, 0, 2.1, 90));
+  Scene scene = SceneFromJson(SceneJson(rs, Json::array({Floor("armchair", 0, 0, 0.8, 0.8)})), "test.scene.json");
+  RoomModel room = BuildRoom(scene, "test.scene.json");
+  LayoutMetrics m = ComputeLayoutMetrics(scene, room);
+  EXPECT_GT(m.cell_m, 0.039);
+  EXPECT_LT(m.cell_m, 0.045);
+  EXPECT_GT(m.navigability, 0.99);
+  EXPECT_EQ(m.accessible, 1);
+}
+
 TEST(LayoutMetrics, TheAgentWidthDecides) {
   // A 0.45 m gap between two cabinets is the only way to the chair behind them.
   Json furniture = Json::array({Floor("cabinet_a", 1.0, -1.1125, 0.4, 1.775, 1.0),
