@@ -2,7 +2,8 @@
 // solver/search's neighbourhood: discrete changes Ceres cannot make by
 // itself (it is local), proposed for the items that break the lowest failing
 // tier: another wall for items that stand against one, quarter turns,
-// swapping two items of similar size, a jump to a random free spot; and
+// swapping two items of similar size, a jump to a random free spot, an
+// askew item squared up to its nearest wall; and
 // about half of each batch aimed at single failing constraints
 // (solver/targeted_moves.h).
 #include <random>

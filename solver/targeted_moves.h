@@ -4,7 +4,10 @@
 // solve — a seat set beside its table and turned to it, a coffee table
 // brought to its sofa, an outlying cluster member put next to its anchor, an
 // item turned to face or align with its partner, an item that blocks a path
-// or a clearance zone moved to a free spot nearby. Ceres alone cannot make
+// or a clearance zone moved to a free spot nearby, an overlapping pair parted
+// (a seat pulled straight back from what it faces), a blocker at a
+// `reachable` bottleneck pushed away from it, an item pushed out of a door's
+// approach box. Ceres alone cannot make
 // these: the partner is often behind other furniture, and the overlap
 // barrier holds the item on the wrong side.
 #include <random>
