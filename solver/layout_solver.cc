@@ -440,12 +440,19 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     eo.want_paths = false;
     return Evaluate(sc, room, hygiene, eo);
   };
-  auto hygiene_start = Clock::now();
-  Evaluation best_hyg = hygiene_eval(best);
+  double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
+  // One check of the file tells what checks cost here: the stage (and its
+  // own first check) is skipped when two of them would pass its deadline —
+  // a 1,000-item room would otherwise spend a minute past a short limit.
+  auto probe_start = Clock::now();
   (void)s.Eval(best);
+  double check_cost = Seconds(probe_start);
+  const bool hygiene_on = !s.OutOfTime() && Seconds(s.start) + 2 * check_cost < hygiene_deadline;
+  auto hygiene_start = Clock::now();
+  Evaluation best_hyg = hygiene_on ? hygiene_eval(best) : Evaluation{};
   // A first round checks every candidate twice over (the file and hygiene):
   // not begun when that alone would pass the deadline (large rooms).
-  double first_round_s = (2 * batch + 1) * Seconds(hygiene_start);
+  double first_round_s = (2 * batch + 1) * (check_cost + Seconds(hygiene_start));
   result.hygiene_before = best_hyg;
   const TierScore input_score = TierScore::Of(result.before);
   // Hygiene ranks below the file's tiers 1..rank (pass counts) and above
@@ -460,9 +467,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if (cur_hyg.BetterThan(cand_hyg, kHygieneTiers)) return false;
     return cand.BetterThan(cur);
   };
-  double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
   round_s = first_round_s;
-  for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
+  for (int round = 0, idle = 0; hygiene_on && idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
                                 Seconds(s.start) + round_s < hygiene_deadline;
        ++round) {
     auto round_start = Clock::now();
@@ -562,7 +568,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       best_eval = pe;
     }
   }
-  result.hygiene_after = hygiene_eval(best);
+  // The goals after the stage (and the rounding); skipped with the stage,
+  // or taken from its last accepted state when the time is already up.
+  if (hygiene_on) result.hygiene_after = s.OutOfTime() ? best_hyg : hygiene_eval(best);
   result.timed_out = s.OutOfTime();
   result.scene = best;
   result.after = Evaluate(best, room, set);  // with paths, for the report
