@@ -2,6 +2,8 @@
 // under 20 ms, one path_clearance under 5 ms.
 //
 //   BM_EvaluateSpareRoom        Evaluate(examples/spare_room), every mode, as `f2s check` runs it
+//   BM_EvaluateSpareRoom_MemoWarm  the same, geometry/free_space's memo kept between iterations
+//                               (the others clear it: each iteration is a first check)
 //   BM_EvaluateSpareRoomSolved  the same constraints on bench/data/spare_room.solved.scene.json
 //                               (f2s solve --seed 1 output: its paths pass, so the widths are bisected)
 //   BM_PathClearance/*          one path_clearance check: a fresh context (the exact clearance
@@ -21,6 +23,7 @@
 #include "dsl/constraints_io.h"
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
+#include "geometry/free_space.h"
 
 namespace f2s {
 namespace {
@@ -117,9 +120,13 @@ const Inputs& Generated() {
 
 // ------------------------------------------------------------------ benchmarks
 
-void RunEvaluate(benchmark::State& state, const Inputs& in) {
+// `memo`: keep geometry/free_space's memo between iterations. Off, each
+// iteration computes its exact free areas as a first check of a layout does
+// (one input repeated would otherwise time table lookups).
+void RunEvaluate(benchmark::State& state, const Inputs& in, bool memo = false) {
   int failed = 0;
   for (auto _ : state) {
+    if (!memo) ClearFreeSpaceMemo();
     Evaluation e = Evaluate(in.scene, in.room, in.set);
     failed = 0;
     for (const auto& r : e.results) failed += r.fail();
@@ -130,6 +137,7 @@ void RunEvaluate(benchmark::State& state, const Inputs& in) {
 
 void BM_EvaluateSpareRoom(benchmark::State& state) { RunEvaluate(state, SpareRoom()); }
 void BM_EvaluateSpareRoomSolved(benchmark::State& state) { RunEvaluate(state, SpareRoomSolved()); }
+void BM_EvaluateSpareRoom_MemoWarm(benchmark::State& state) { RunEvaluate(state, SpareRoom(), true); }
 void BM_EvaluateGenerated100(benchmark::State& state) {
   const Inputs& in = Generated();
   RunEvaluate(state, in);
@@ -171,6 +179,7 @@ void BM_PathClearance_Generated100_Cold(benchmark::State& s) { RunPath(s, Genera
 
 BENCHMARK(BM_EvaluateSpareRoom)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateSpareRoomSolved)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateSpareRoom_MemoWarm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PathClearance_SpareRoom_Cold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PathClearance_SpareRoom_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PathClearance_SpareRoomSolved_Cold)->Unit(benchmark::kMillisecond);

@@ -174,9 +174,7 @@ PathEnd CombinedEnd(const std::vector<Selector>& sels, const CheckContext& ctx, 
 
 PathEnd ReachOrigin(const Constraint& c, const CheckContext& ctx, double width) {
   if (c.HasSel("from")) return CombinedEnd(c.Sel("from"), ctx, width);
-  const Opening* door = nullptr;
-  for (const auto& o : ctx.room.openings)
-    if (o.kind == OpeningKind::kDoor && (!door || (o.main && !door->main))) door = &o;
+  const Opening* door = ctx.room.EntryDoor();
   if (!door) return {};
   Selector s;
   s.kind = SelectorKind::kDoor;

@@ -97,6 +97,13 @@ const Opening* RoomModel::FindOpening(const std::string& name) const {
   return nullptr;
 }
 
+const Opening* RoomModel::EntryDoor() const {
+  const Opening* door = nullptr;
+  for (const auto& o : openings)
+    if (o.kind == OpeningKind::kDoor && (!door || (o.main && !door->main))) door = &o;
+  return door;
+}
+
 Vec2 RoomModel::OpeningCenter(const Opening& o) const {
   const WallInfo& w = walls[o.wall];
   return w.inner_center + o.u * w.u_axis;

@@ -44,6 +44,10 @@ class Memo {
     *out = it->second;
     return true;
   }
+  void Clear() {
+    std::lock_guard<std::mutex> lock(mu_);
+    table_.clear();
+  }
   void Store(const std::string& key, const Result& r) {
     std::lock_guard<std::mutex> lock(mu_);
     if (table_.size() >= kCapacity) table_.clear();
@@ -55,6 +59,9 @@ class Memo {
   std::mutex mu_;
   std::unordered_map<std::string, Result> table_;
 };
+
+Memo<FreeRegion> free_area_memo;
+Memo<FreeRectangle> free_rectangle_memo;
 
 void AppendBytes(std::string* key, const std::vector<Vec2>& pts) {
   size_t n = pts.size();
@@ -211,7 +218,7 @@ ConvexPolygon DiscPolygon(const Vec2& c, double r, int sides) {
 }
 
 FreeRegion FreeArea(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
-  static Memo<FreeRegion> memo;
+  Memo<FreeRegion>& memo = free_area_memo;
   std::string key;
   AppendBytes(&key, floor.vertices());
   AppendBytes(&key, region);
@@ -249,7 +256,7 @@ FreeRegion FreeAreaUncached(const Polygon& floor, const ConvexPolygon& region, c
 
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region) {
-  static Memo<FreeRectangle> memo;
+  Memo<FreeRectangle>& memo = free_rectangle_memo;
   std::string key;
   double params[3] = {angle, hw, hd};
   key.append(reinterpret_cast<const char*>(params), sizeof params);
@@ -293,6 +300,11 @@ FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<
   Accumulate(set, &out.feasible_area, &centroid);
   if (out.feasible_area > 1e-10 && InteriorPoint(set, &out.center)) out.found = true;
   return out;
+}
+
+void ClearFreeSpaceMemo() {
+  free_area_memo.Clear();
+  free_rectangle_memo.Clear();
 }
 
 }  // namespace f2s

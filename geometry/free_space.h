@@ -35,6 +35,8 @@ struct FreeRectangle {
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region);
 
+// Empties the memo (benchmarks that repeat one input measure the computation).
+void ClearFreeSpaceMemo();
 // The same without the memo (tests compare the two).
 FreeRegion FreeAreaUncached(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
 FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,

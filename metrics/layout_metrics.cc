@@ -18,13 +18,6 @@ std::vector<Vec2> Corners(const Box& b) {
   return {c.begin(), c.end()};
 }
 
-const Opening* EntryDoor(const RoomModel& room) {
-  const Opening* door = nullptr;
-  for (const auto& o : room.openings)
-    if (o.kind == OpeningKind::kDoor && (!door || (o.main && !door->main))) door = &o;
-  return door;
-}
-
 PathEnd DoorEnd(const CheckContext& ctx, const Opening& o, double width) {
   Selector s;
   s.kind = SelectorKind::kDoor;
@@ -96,7 +89,7 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
   m.free_area_m2 = free_cells * grid.cell_area();
   int standable = grid.StandableCount(r);
   m.standable_area_m2 = standable * grid.cell_area();
-  const Opening* entry = EntryDoor(room);
+  const Opening* entry = room.EntryDoor();
   std::vector<uint8_t> reached;
   if (entry) {
     m.entry = entry->name;

@@ -17,9 +17,7 @@ ConstraintSet HygieneConstraints(const RoomModel& room) {
   ])");
   // Every other door and open threshold reachable from the entry (the
   // main door, else the first), with the items.
-  const Opening* entry = nullptr;
-  for (const auto& o : room.openings)
-    if (o.kind == OpeningKind::kDoor && (!entry || (o.main && !entry->main))) entry = &o;
+  const Opening* entry = room.EntryDoor();
   for (const auto& o : room.openings)
     if (entry && &o != entry && (o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kOpening))
       constraints.push_back({{"id", "hygiene-door-" + o.name}, {"criterion", "E1"}, {"tier", 2},

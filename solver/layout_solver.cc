@@ -180,12 +180,14 @@ struct Solver {
   }
 
   mutable double check_s = 0;
+  mutable double last_check_s = 0;  // what the latest check took: the cost of one here
   Evaluation Eval(const Scene& s) const {
     auto t0 = Clock::now();
     EvaluateOptions eo;
     eo.want_paths = false;
     Evaluation e = Evaluate(s, room, set, eo);
-    check_s += Seconds(t0);
+    last_check_s = Seconds(t0);
+    check_s += last_check_s;
     return e;
   }
 
@@ -441,12 +443,11 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     return Evaluate(sc, room, hygiene, eo);
   };
   double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
-  // One check of the file tells what checks cost here: the stage (and its
-  // own first check) is skipped when two of them would pass its deadline —
-  // a 1,000-item room would otherwise spend a minute past a short limit.
-  auto probe_start = Clock::now();
-  (void)s.Eval(best);
-  double check_cost = Seconds(probe_start);
+  // The last check of the file tells what checks cost here: the stage (and
+  // its own first check) is skipped when two of them would pass its
+  // deadline — a 1,000-item room would otherwise spend a minute past a
+  // short limit.
+  double check_cost = s.last_check_s;
   const bool hygiene_on = !s.OutOfTime() && Seconds(s.start) + 2 * check_cost < hygiene_deadline;
   auto hygiene_start = Clock::now();
   Evaluation best_hyg = hygiene_on ? hygiene_eval(best) : Evaluation{};
