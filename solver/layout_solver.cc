@@ -66,6 +66,10 @@ struct Solver {
   std::vector<BoxShape> relatives;  // on: items on their support roots
   // Penalty multiplier per (constraint, mode) of earlier tiers.
   std::map<std::pair<std::string, std::string>, double> rho;
+  // Whether solves hold square items' yaws (SolveOptions::hold_square_yaw);
+  // off while a jammed T1 needs rotation to come free. Set between solves,
+  // never while candidates run on threads.
+  bool hold_yaw = opt.hold_square_yaw;
 
   bool OutOfTime() const {
     return (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) || Seconds(start) > opt.time_limit_s;
@@ -135,6 +139,11 @@ struct Solver {
       bool fixed = s.fixed;
       if (fixed) problem.SetParameterBlockConstant(s.p.data());
       else if (s.item < 0) problem.SetManifold(s.p.data(), new ceres::SubsetManifold(3, {2}));  // zone yaw held
+      else if (hold_yaw && SnapToRoomAxis(&s.p[2]))
+        // Square to the walls: turned only by discrete moves from here on.
+        // LM otherwise resolves a squeeze by rotating a bed or a wardrobe a
+        // few degrees, and the askew item wastes the floor around it.
+        problem.SetManifold(s.p.data(), new ceres::SubsetManifold(3, {2}));
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -152,6 +161,7 @@ struct Solver {
     so.update_state_every_iteration = false;
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
+    if (getenv("F2S_DEBUG_CERES")) std::cerr << "ceres tier " << tier << ": " << summary.BriefReport() << "\n";
     bool nonfinite = summary.termination_type == ceres::FAILURE && summary.message.find("finite") != std::string::npos;
     // Ceres rejects steps with non-finite costs, but never write a NaN pose:
     // a solve that produced one is discarded whole.
@@ -177,6 +187,46 @@ struct Solver {
     rec.time_s = summary.total_time_in_seconds;
     rec.build_s = build_s;
     return rec;
+  }
+
+  // Snaps *yaw to a room axis (a wall's direction or a quarter turn of it)
+  // when it is within 0.25 deg of one; false when it is askew.
+  bool SnapToRoomAxis(double* yaw) const {
+    for (const auto& w : room.walls) {
+      double q = 0.5 * kPi;
+      double ref = FacingToYaw(w.facing);
+      double k = std::round((*yaw - ref) / q);
+      if (std::fabs(*yaw - ref - k * q) <= DegToRad(0.25)) {
+        *yaw = ref + k * q;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Turns every movable floor item within max_deg of a room axis onto it;
+  // false when none needed turning.
+  bool SquareUp(Scene* scene, double max_deg) const {
+    bool any = false;
+    for (auto& it : scene->furniture) {
+      if (it.fixed || it.placement.kind != PlacementKind::kFloor) continue;
+      auto square = [&](double* facing) {
+        double yaw = FacingToYaw(*facing), snapped = yaw;
+        for (const auto& w : room.walls) {
+          double q = 0.5 * kPi, ref = FacingToYaw(w.facing);
+          double cand = ref + std::round((yaw - ref) / q) * q;
+          if (std::fabs(cand - yaw) < std::fabs(snapped - yaw) || snapped == yaw) snapped = cand;
+        }
+        if (std::fabs(snapped - yaw) > DegToRad(0.25) && std::fabs(snapped - yaw) <= DegToRad(max_deg)) {
+          *facing = YawToFacing(snapped);
+          any = true;
+        }
+      };
+      square(&it.facing);
+      for (auto& [m, pose] : it.poses) square(&pose.facing);
+    }
+    if (any) ReattachChildren(scene, relatives);
+    return any;
   }
 
   mutable double check_s = 0;
@@ -316,6 +366,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         std::string f;
         for (int t = 1; t <= tier; ++t) f += " T" + std::to_string(t) + " fails " + std::to_string(cur_eval.tiers[t].failed);
         log("  tier " + std::to_string(tier) + " pass " + std::to_string(outer) + ":" + f);
+        if (getenv("F2S_DEBUG_SOLVE") && tier == 1)
+          for (const auto& r : cur_eval.results)
+            if (r.tier == 1 && r.fail()) log("    T1 fails: " + r.id + " " + r.detail);
         if (getenv("F2S_DEBUG_SOLVE"))
           for (size_t k = 0; k < cur_eval.results.size() && k < best_eval.results.size(); ++k)
             if (cur_eval.results[k].fail() != best_eval.results[k].fail())
@@ -330,10 +383,14 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       stalled = TierScore::Of(cur_eval).BetterThan(before_outer, tier) ? 0 : stalled + 1;
       if (stalled >= 2) break;
       s.UpdateMultipliers(cur_eval, tier + 1);
+      if (tier == 1) s.hold_yaw = false;  // jammed: the next passes may turn items
     }
     cur = stage_best;
     cur_eval = stage_best_eval;
-    // T1 that is still broken: jittered restarts of its offenders.
+    // T1 that is still broken: jittered restarts of its offenders, with
+    // every yaw free (a wardrobe wedged between a door swing and a wall
+    // comes out turning).
+    if (tier == 1 && cur_eval.tiers[1].failed > 0) s.hold_yaw = false;
     if (tier == 1) {
       for (int k = 0; k < opt.restarts && cur_eval.tiers[1].failed > 0 && !s.OutOfTime(); ++k) {
         Scene trial = TierScore::Of(cur_eval).BetterThan(best_score, 1) ? cur : best;
@@ -345,6 +402,20 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         if (TierScore::Of(te).BetterThan(TierScore::Of(cur_eval), 1)) {
           cur = trial;
           cur_eval = te;
+        }
+      }
+    }
+    // What the free-yaw passes left askew is squared to the walls where T1
+    // allows; the later tiers hold it there.
+    if (tier == 1 && !s.hold_yaw && opt.hold_square_yaw) {
+      s.hold_yaw = true;
+      Scene squared = cur;
+      if (s.SquareUp(&squared, 20.0)) {
+        for (int outer = 0; outer < 2; ++outer) s.SolveOnce(&squared, 1, outer, 200);
+        Evaluation se = s.Eval(squared);
+        if (!TierScore::Of(cur_eval).BetterThan(TierScore::Of(se), 1)) {
+          cur = squared;
+          cur_eval = se;
         }
       }
     }

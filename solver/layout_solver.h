@@ -29,6 +29,9 @@ struct SolveOptions {
   // solver/hygiene's place in the order: below the file's tiers 1..rank,
   // above the rest (6: below every tier, never costing a pass).
   int hygiene_rank = 6;
+  // Items square to the room's walls keep their yaw in every Ceres solve:
+  // only discrete moves (quarter turns, facing moves, square-up) turn them.
+  bool hold_square_yaw = true;
   // Set (by a signal handler, another thread) to stop the solve at its next
   // time-limit check, as if the time were up: the result is the best layout
   // found so far, whole. Not owned; may be null.

@@ -94,6 +94,39 @@ TEST(Solver, FlawedDraftEndsWithT1Passing) {
   }
 }
 
+// A squeeze Ceres would settle by turning items a few degrees: items that
+// start square to the walls end square (docs/solver.md "Square items stay
+// square"), and the path still opens.
+TEST(Solver, SquareItemsStaySquareThroughASqueeze) {
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "path"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
+                  {"to", "desk"}, {"min_width_m", 0.914}});
+  cons.push_back({{"id", "front"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "sofa"},
+                  {"side", "front"}, {"depth_m", 0.6}});
+  Case c = MakeCase(4.0, 3.5,
+                    {{"desk", -1.0, -1.3, 1.4, 0.7, 180},
+                     {"bed", -0.9, -0.9, 1.6, 2.0, 90},
+                     {"sofa", 1.2, -0.6, 1.8, 0.9, 270},
+                     {"cabinet", 1.6, 1.0, 0.8, 0.5, 270},
+                     {"chair", 0.1, 1.3, 0.6, 0.6, 0}},
+                    cons);
+  for (bool hold : {true, false}) {
+    SolveOptions opt;
+    opt.time_limit_s = 20;
+    opt.hold_square_yaw = hold;
+    SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+    EXPECT_TRUE(r.after.t1_all_pass());
+    int askew = 0;
+    for (const auto& it : r.scene.furniture)
+      if (std::fmod(it.facing, 90.0) != 0.0) ++askew;
+    if (hold) {
+      EXPECT_EQ(askew, 0) << SceneToJson(r.scene)["furniture"].dump();
+    } else {
+      std::cerr << "with free yaws " << askew << " of 5 items end askew\n";
+    }
+  }
+}
+
 TEST(Solver, AnUnreachableItemCountsAsOneFailureOfItsTier) {
   Evaluation e;
   CheckResult reach, near;
