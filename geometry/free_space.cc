@@ -60,7 +60,6 @@ class Memo {
   std::unordered_map<std::string, Result> table_;
 };
 
-Memo<FreeRegion> free_area_memo;
 Memo<FreeRectangle> free_rectangle_memo;
 
 void AppendBytes(std::string* key, const std::vector<Vec2>& pts) {
@@ -218,19 +217,10 @@ ConvexPolygon DiscPolygon(const Vec2& c, double r, int sides) {
 }
 
 FreeRegion FreeArea(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
-  Memo<FreeRegion>& memo = free_area_memo;
-  std::string key;
-  AppendBytes(&key, floor.vertices());
-  AppendBytes(&key, region);
-  for (const auto& o : obstacles) AppendBytes(&key, o);
-  FreeRegion out;
-  if (memo.Find(key, &out)) return out;
-  out = FreeAreaUncached(floor, region, obstacles);
-  memo.Store(key, out);
-  return out;
+  return FreeAreaBySweep(floor, region, obstacles);
 }
 
-FreeRegion FreeAreaUncached(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
+FreeRegion FreeAreaCgal(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
   FreeRegion out;
   CPolygon f;
   if (!ToCgal(floor.vertices(), &f)) return out;
@@ -303,7 +293,6 @@ FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<
 }
 
 void ClearFreeSpaceMemo() {
-  free_area_memo.Clear();
   free_rectangle_memo.Clear();
 }
 

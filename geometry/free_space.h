@@ -1,22 +1,18 @@
 #pragma once
-// Exact free floor by polygon Booleans (CGAL, exact constructions): free
-// area in a region and where a free rectangle of a given size fits. CGAL
-// stays inside free_space.cc; this header speaks Eigen.
+// Free floor: free area in a region (by a slab sweep, with CGAL's exact
+// Booleans as its reference) and where a free rectangle of a given size fits
+// (CGAL, exact constructions). CGAL stays inside free_space.cc; this header
+// speaks Eigen.
 #include <vector>
 
+#include "geometry/free_area_sweep.h"
 #include "geometry/polygon.h"
 
 namespace f2s {
 
-using ConvexPolygon = std::vector<Vec2>;
-
-struct FreeRegion {
-  double area = 0;
-  Vec2 centroid = Vec2::Zero();
-};
-
 // (floor ∩ region) minus the union of obstacles. `region` may be empty for
-// the whole floor.
+// the whole floor. By the slab sweep (geometry/free_area_sweep.h, double
+// precision); FreeAreaCgal below is the same by CGAL's exact Booleans.
 FreeRegion FreeArea(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
 
 struct FreeRectangle {
@@ -30,15 +26,15 @@ struct FreeRectangle {
 // the floor, disjoint from every obstacle, with its centre in
 // `center_region` (convex)? Exact: the feasible centres are the floor minus
 // the Minkowski sums of the boundary edges and obstacles with the rectangle.
-// Both are memoized by their exact inputs (a hit returns what the
-// computation would).
+// Memoized by its exact inputs (a hit returns what the computation would).
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region);
 
 // Empties the memo (benchmarks that repeat one input measure the computation).
 void ClearFreeSpaceMemo();
-// The same without the memo (tests compare the two).
-FreeRegion FreeAreaUncached(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
+// FreeArea by CGAL's exact Booleans (tests hold the sweep to it), and
+// FindFreeRectangle without the memo (tests compare the two).
+FreeRegion FreeAreaCgal(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
 FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                         double hw, double hd, const ConvexPolygon& center_region);
 

@@ -1,9 +1,11 @@
-// geometry/free_space: exact free area and free rectangles (CGAL), and the
-// memo in front of them returning exactly what the computation does.
+// geometry/free_space: free area (the slab sweep, held to CGAL's exact
+// Booleans) and free rectangles (CGAL), and the memo in front of the latter
+// returning exactly what the computation does.
 #include "geometry/free_space.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace f2s {
@@ -45,11 +47,6 @@ TEST(FreeSpace, TheMemoReturnsWhatTheComputationDoes) {
     std::vector<ConvexPolygon> obstacles;
     for (int k = 0; k < 4; ++k) obstacles.push_back(Square(x(rng), z(rng), h(rng)));
     ConvexPolygon region = DiscPolygon(Vec2(x(rng), z(rng)), 1.5, 24);
-    FreeRegion a = FreeArea(floor, region, obstacles), b = FreeArea(floor, region, obstacles);
-    FreeRegion c = FreeAreaUncached(floor, region, obstacles);
-    EXPECT_EQ(a.area, c.area);
-    EXPECT_EQ(a.centroid, c.centroid);
-    EXPECT_EQ(b.area, c.area);
     double hw = h(rng), hd = h(rng), angle = 0.3 * trial;
     FreeRectangle r = FindFreeRectangle(floor, obstacles, angle, hw, hd, region);
     FreeRectangle s = FindFreeRectangle(floor, obstacles, angle, hw, hd, region);
@@ -60,7 +57,42 @@ TEST(FreeSpace, TheMemoReturnsWhatTheComputationDoes) {
     EXPECT_EQ(s.center, u.center);
     // A different obstacle set is a different entry.
     obstacles.pop_back();
-    EXPECT_EQ(FreeArea(floor, region, obstacles).area, FreeAreaUncached(floor, region, obstacles).area);
+    FreeRectangle v = FindFreeRectangle(floor, obstacles, angle, hw, hd, region);
+    EXPECT_EQ(v.feasible_area, FindFreeRectangleUncached(floor, obstacles, angle, hw, hd, region).feasible_area);
+  }
+}
+
+// The slab sweep against CGAL's exact Booleans: random rotated boxes in an
+// L room, overlapping each other and the walls, some flush to a wall or to
+// each other (coincident edges), with and without a disc region.
+TEST(FreeSpace, TheSweepAgreesWithCgal) {
+  Polygon floor({{0, 0}, {5, 0}, {5, 2}, {3, 2}, {3, 4}, {0, 4}});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0, 5), z(0, 4), h(0.1, 0.8), turn(0, 3.2);
+  auto box = [](double cx, double cz, double hw, double hd, double phi) {
+    Vec2 u(std::cos(phi), std::sin(phi)), v(-std::sin(phi), std::cos(phi));
+    Vec2 c(cx, cz);
+    return ConvexPolygon{c - hw * u - hd * v, c + hw * u - hd * v, c + hw * u + hd * v, c - hw * u + hd * v};
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<ConvexPolygon> obstacles;
+    int n = 1 + trial % 9;
+    for (int k = 0; k < n; ++k) {
+      double hw = h(rng), hd = h(rng);
+      switch (k % 3) {
+        case 0: obstacles.push_back(box(x(rng), z(rng), hw, hd, turn(rng))); break;
+        case 1: obstacles.push_back(Square(hw, z(rng), hw)); break;  // flush to the west wall
+        default:  // flush to the previous obstacle's east side, or overlapping it
+          obstacles.push_back(Square(obstacles.back()[1].x() + hw, obstacles.back()[1].y() + hw, hw));
+      }
+    }
+    ConvexPolygon region = trial % 4 == 0 ? ConvexPolygon{} : DiscPolygon(Vec2(x(rng), z(rng)), 1.5, 24);
+    FreeRegion sweep = FreeAreaBySweep(floor, region, obstacles), exact = FreeAreaCgal(floor, region, obstacles);
+    EXPECT_NEAR(sweep.area, exact.area, 1e-9) << "trial " << trial;
+    if (exact.area > 1e-6) {
+      EXPECT_NEAR(sweep.centroid.x(), exact.centroid.x(), 1e-8) << "trial " << trial;
+      EXPECT_NEAR(sweep.centroid.y(), exact.centroid.y(), 1e-8) << "trial " << trial;
+    }
   }
 }
 
