@@ -41,7 +41,8 @@ bool CrossingX(const SweepEdge& e, const SweepEdge& f, double* x) {
 
 }  // namespace
 
-FreeRegion FreeAreaBySweep(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles) {
+FreeRegion FreeAreaBySweep(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles,
+                           std::vector<Vec2>* pieces) {
   FreeRegion out;
   if (floor.size() < 3) return out;
   std::vector<SweepEdge> edges;
@@ -105,12 +106,21 @@ FreeRegion FreeAreaBySweep(const Polygon& floor, const ConvexPolygon& region, co
       // formula over (x0, y0) (x1, y1) (x1, Y1) (x0, Y0).
       const Crossing& n = stack[k + 1];
       const Vec2 p[4] = {{x0, c.y0}, {x1, c.y1}, {x1, n.y1}, {x0, n.y0}};
+      double ta = 0, tx = 0, tz = 0;
       for (int i = 0; i < 4; ++i) {
         const Vec2 &u = p[i], &v = p[(i + 1) % 4];
         double w = u.x() * v.y() - v.x() * u.y();
-        area += 0.5 * w;
-        cx += w * (u.x() + v.x()) / 6.0;
-        cz += w * (u.y() + v.y()) / 6.0;
+        ta += 0.5 * w;
+        tx += w * (u.x() + v.x()) / 6.0;
+        tz += w * (u.y() + v.y()) / 6.0;
+      }
+      area += ta;
+      cx += tx;
+      cz += tz;
+      if (pieces && ta > 1e-12) pieces->push_back(Vec2(tx / ta, tz / ta));
+      if (ta > out.witness_area) {
+        out.witness_area = ta;
+        out.witness = Vec2(tx / ta, tz / ta);
       }
     }
   }

@@ -17,10 +17,17 @@ using ConvexPolygon = std::vector<Vec2>;
 struct FreeRegion {
   double area = 0;
   Vec2 centroid = Vec2::Zero();  // zero when the area is
+  // A point strictly inside the region: the centroid of the largest
+  // trapezoid of the sweep (of area `witness_area`); zero when empty.
+  Vec2 witness = Vec2::Zero();
+  double witness_area = 0;
 };
 
 // `region` (convex) may be empty for the whole floor. Obstacles and region
 // are taken as the convex hulls of their points.
-FreeRegion FreeAreaBySweep(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
+// `pieces`, when given, receives the centroid of every trapezoid of the
+// free part (points strictly inside it, for choosing a witness).
+FreeRegion FreeAreaBySweep(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles,
+                           std::vector<Vec2>* pieces = nullptr);
 
 }  // namespace f2s

@@ -1,4 +1,6 @@
-// The one translation unit that includes CGAL's Boolean set operations.
+// Free areas and rectangles by the slab sweep, their memo, and their CGAL
+// references: the one translation unit that includes CGAL's Boolean set
+// operations.
 #include "geometry/free_space.h"
 
 #include <CGAL/Boolean_set_operations_2.h>
@@ -10,9 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <unordered_map>
+
+#include "geometry/distance.h"
 
 namespace f2s {
 
@@ -262,6 +267,46 @@ FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPo
 
 FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                         double hw, double hd, const ConvexPolygon& center_region) {
+  FreeRectangle out;
+  out.angle = angle;
+  // The feasible centres: the region's part of the floor less, for every
+  // boundary edge and every obstacle, the centres whose rectangle touches
+  // it (their Minkowski sums with the rectangle, all convex) - the free area
+  // of those, by the slab sweep.
+  Vec2 ax(std::cos(angle), std::sin(angle)), az(-std::sin(angle), std::cos(angle));
+  ConvexPolygon rect = {hw * ax + hd * az, -hw * ax + hd * az, -hw * ax - hd * az, hw * ax - hd * az};
+  if (ConvexHull(center_region).size() < 3) return out;
+  std::vector<ConvexPolygon> blocked;
+  for (size_t i = 0; i < floor.size(); ++i) blocked.push_back(MinkowskiSum({floor.EdgeStart(i), floor.EdgeEnd(i)}, rect));
+  for (const auto& o : obstacles) blocked.push_back(MinkowskiSum(ConvexHull(o), rect));
+  std::vector<Vec2> pieces;
+  FreeRegion feasible = FreeAreaBySweep(floor, center_region, blocked, &pieces);
+  out.feasible_area = feasible.area;
+  if (feasible.area <= 1e-10 || pieces.empty()) return out;
+  // The centre: of the trapezoids' centroids (at most 400, evenly spaced),
+  // the one farthest from every boundary of the feasible set, so that the
+  // rectangle found is the one with most room to spare, not a sliver's.
+  std::vector<ConvexPolygon> rings = blocked;
+  rings.push_back(floor.vertices());
+  rings.push_back(ConvexHull(center_region));
+  double best = -1;
+  size_t step = std::max<size_t>(1, pieces.size() / 400);
+  for (size_t k = 0; k < pieces.size(); k += step) {
+    double clear = std::numeric_limits<double>::infinity();
+    for (const auto& r : rings)
+      for (size_t i = 0; i < r.size() && clear > best; ++i)
+        clear = std::min(clear, PointSegmentDistance(pieces[k], r[i], r[(i + 1) % r.size()]));
+    if (clear > best) {
+      best = clear;
+      out.center = pieces[k];
+    }
+  }
+  out.found = true;
+  return out;
+}
+
+FreeRectangle FindFreeRectangleCgal(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
+                                   double hw, double hd, const ConvexPolygon& center_region) {
   FreeRectangle out;
   out.angle = angle;
   // The rectangle centred at the origin, in world orientation.

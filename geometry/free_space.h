@@ -1,8 +1,8 @@
 #pragma once
-// Free floor: free area in a region (by a slab sweep, with CGAL's exact
-// Booleans as its reference) and where a free rectangle of a given size fits
-// (CGAL, exact constructions). CGAL stays inside free_space.cc; this header
-// speaks Eigen.
+// Free floor: free area in a region and where a free rectangle of a given
+// size fits, both by the slab sweep (geometry/free_area_sweep.h), with
+// CGAL's exact Booleans as their reference. CGAL stays inside
+// free_space.cc; this header speaks Eigen.
 #include <vector>
 
 #include "geometry/free_area_sweep.h"
@@ -24,19 +24,24 @@ struct FreeRectangle {
 
 // Is there a rectangle of half sizes (hw, hd), rotated by `angle`, inside
 // the floor, disjoint from every obstacle, with its centre in
-// `center_region` (convex)? Exact: the feasible centres are the floor minus
-// the Minkowski sums of the boundary edges and obstacles with the rectangle.
-// Memoized by its exact inputs (a hit returns what the computation would).
+// `center_region` (convex)? The feasible centres are the floor minus the
+// Minkowski sums of the boundary edges and obstacles with the rectangle (all
+// convex), their area by the slab sweep; the centre returned is inside its
+// largest trapezoid. Memoized by its exact inputs (a hit returns what the
+// computation would).
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region);
 
 // Empties the memo (benchmarks that repeat one input measure the computation).
 void ClearFreeSpaceMemo();
-// FreeArea by CGAL's exact Booleans (tests hold the sweep to it), and
 // FindFreeRectangle without the memo (tests compare the two).
-FreeRegion FreeAreaCgal(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
 FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                         double hw, double hd, const ConvexPolygon& center_region);
+// Both by CGAL's exact Booleans instead of the slab sweep: the references
+// tests hold the sweep to.
+FreeRegion FreeAreaCgal(const Polygon& floor, const ConvexPolygon& region, const std::vector<ConvexPolygon>& obstacles);
+FreeRectangle FindFreeRectangleCgal(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
+                                   double hw, double hd, const ConvexPolygon& center_region);
 
 // Convex hull (CCW) of a point set.
 ConvexPolygon ConvexHull(std::vector<Vec2> points);

@@ -3,6 +3,8 @@
 // returning exactly what the computation does.
 #include "geometry/free_space.h"
 
+#include "geometry/sat.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,6 +76,7 @@ TEST(FreeSpace, TheSweepAgreesWithCgal) {
     Vec2 c(cx, cz);
     return ConvexPolygon{c - hw * u - hd * v, c + hw * u - hd * v, c + hw * u + hd * v, c - hw * u + hd * v};
   };
+  int found = 0;
   for (int trial = 0; trial < 200; ++trial) {
     std::vector<ConvexPolygon> obstacles;
     int n = 1 + trial % 9;
@@ -93,7 +96,26 @@ TEST(FreeSpace, TheSweepAgreesWithCgal) {
       EXPECT_NEAR(sweep.centroid.x(), exact.centroid.x(), 1e-8) << "trial " << trial;
       EXPECT_NEAR(sweep.centroid.y(), exact.centroid.y(), 1e-8) << "trial " << trial;
     }
+    // Free rectangles: the same verdict and feasible area as CGAL's, and the
+    // centre found holds a rectangle inside the floor that touches nothing.
+    double hw = h(rng) * 0.6, hd = h(rng) * 0.6, angle = 0.4 * trial;
+    ConvexPolygon centres = region.empty() ? Square(2.5, 2, 4) : region;
+    FreeRectangle fast = FindFreeRectangleUncached(floor, obstacles, angle, hw, hd, centres);
+    FreeRectangle ref = FindFreeRectangleCgal(floor, obstacles, angle, hw, hd, centres);
+    EXPECT_NEAR(fast.feasible_area, ref.feasible_area, 1e-9) << "trial " << trial;
+    if (ref.feasible_area > 1e-6 || ref.feasible_area < 1e-12) {
+      EXPECT_EQ(fast.found, ref.found) << "trial " << trial;
+    }
+    if (fast.found) {
+      ++found;
+      Vec2 ax(std::cos(angle), std::sin(angle)), az(-std::sin(angle), std::cos(angle)), c = fast.center;
+      ConvexPolygon rect = {c + hw * ax + hd * az, c - hw * ax + hd * az, c - hw * ax - hd * az, c + hw * ax - hd * az};
+      EXPECT_NEAR(FreeAreaCgal(floor, rect, {}).area, 4 * hw * hd, 1e-9) << "inside the floor, trial " << trial;
+      for (const auto& o : obstacles) EXPECT_LE(ConvexPenetration<double>(rect, o), 1e-9) << "trial " << trial;
+    }
   }
+  EXPECT_GT(found, 20);
+  EXPECT_LT(found, 200);
 }
 
 }  // namespace
