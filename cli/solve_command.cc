@@ -1,5 +1,5 @@
 // f2s solve SCENE CONSTRAINTS -o solved.json [--report r.json] [--seed N]
-//   [--threads N] [--time-limit S] [--hygiene-rank N] [--free-yaw] [--trace trace.csv] [--on-interrupt save|discard]
+//   [--threads N] [--time-limit S] [--hygiene-rank N] [--search-rounds N] [--free-yaw] [--trace trace.csv] [--on-interrupt save|discard]
 #include <signal.h>
 #include <unistd.h>
 
@@ -79,6 +79,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     bool no_implicit = false;
     std::string on_interrupt = "discard";
     bool free_yaw = false;
+    int search_rounds = SolveOptions{}.search_rounds;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scene", o->scene, "scene file")->required();
@@ -92,6 +93,9 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
                   "rank overlap-free and reachable layouts (docs/solver.md \"Hygiene\") below the file's tiers 1..N "
                   "and above the rest; 6 (default): never at the cost of a pass, 0: above every tier")
       ->check(CLI::Range(0, 6));
+  cmd->add_option("--search-rounds", o->search_rounds,
+                  "search (and hygiene) rounds without an accepted move before the stage stops")
+      ->check(CLI::Range(1, 1000));
   cmd->add_flag("--free-yaw", o->free_yaw,
                "let Ceres turn items that are square to the walls (default: only discrete moves turn them)");
   cmd->add_option("--trace", o->trace, "per-iteration convergence trace (CSV)");
@@ -111,6 +115,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     so.threads = o->threads;
     so.hygiene_rank = o->hygiene_rank;
     so.hold_square_yaw = !o->free_yaw;
+    so.search_rounds = o->search_rounds;
     so.cancel = &g_interrupted;
     // Loading is not interruptible (the default action ends it); the solve
     // and the writes are. A second signal during the writes ends the process

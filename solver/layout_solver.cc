@@ -211,11 +211,15 @@ struct Solver {
     for (auto& it : scene->furniture) {
       if (it.fixed || it.placement.kind != PlacementKind::kFloor) continue;
       auto square = [&](double* facing) {
-        double yaw = FacingToYaw(*facing), snapped = yaw;
+        // The nearest quarter turn of any wall's direction.
+        double yaw = FacingToYaw(*facing), snapped = yaw, off = 1e9;
         for (const auto& w : room.walls) {
           double q = 0.5 * kPi, ref = FacingToYaw(w.facing);
           double cand = ref + std::round((yaw - ref) / q) * q;
-          if (std::fabs(cand - yaw) < std::fabs(snapped - yaw) || snapped == yaw) snapped = cand;
+          if (std::fabs(cand - yaw) < off) {
+            off = std::fabs(cand - yaw);
+            snapped = cand;
+          }
         }
         if (std::fabs(snapped - yaw) > DegToRad(0.25) && std::fabs(snapped - yaw) <= DegToRad(max_deg)) {
           *facing = YawToFacing(snapped);

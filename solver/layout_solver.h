@@ -24,7 +24,7 @@ struct SolveOptions {
   int outer_iterations = 4;  // re-plans per tier
   bool verbose = false;      // progress on stderr
   int threads = 1;           // search candidates solved in parallel
-  int search_rounds = 6;     // rounds without an accepted move before the search stops
+  int search_rounds = 12;    // rounds without an accepted move before the search (or hygiene) stops
   int search_batch = 4;      // candidate moves per round
   // solver/hygiene's place in the order: below the file's tiers 1..rank,
   // above the rest (6: below every tier, never costing a pass).
