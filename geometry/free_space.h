@@ -26,9 +26,9 @@ struct FreeRectangle {
 // the floor, disjoint from every obstacle, with its centre in
 // `center_region` (convex)? The feasible centres are the floor minus the
 // Minkowski sums of the boundary edges and obstacles with the rectangle (all
-// convex), their area by the slab sweep; the centre returned is inside its
-// largest trapezoid. Memoized by its exact inputs (a hit returns what the
-// computation would).
+// convex), their area by the slab sweep; the centre returned is the sweep's
+// trapezoid centroid farthest from every boundary of that set. Memoized by
+// its exact inputs (a hit returns what the computation would).
 FreeRectangle FindFreeRectangle(const Polygon& floor, const std::vector<ConvexPolygon>& obstacles, double angle,
                                 double hw, double hd, const ConvexPolygon& center_region);
 

@@ -108,6 +108,46 @@ Vec2 Centroid(const std::vector<Vec2>& p) {
   return c / double(std::max<size_t>(1, p.size()));
 }
 
+// Where on wall `wi` wall item i can hang clear of every opening at its
+// heights, of the wall's ends and of the other wall items at its heights
+// (2 cm kept): the centre position u along the wall nearest `prefer`.
+bool SolidStretch(const Scene& scene, const RoomModel& room, int i, int wi, double prefer, double* u_out) {
+  const Item& it = scene.furniture[i];
+  const WallInfo& w = room.walls[wi];
+  double half = 0.5 * it.dimensions.x() + 0.02;
+  double lo = -0.5 * w.length + half, hi = 0.5 * w.length - half;
+  if (lo > hi) return false;
+  auto heights_meet = [&](double bottom, double top) { return std::min(it.top(), top) - std::max(it.bottom(), bottom) > 0; };
+  std::vector<std::pair<double, double>> blocked;  // centre positions that do not fit
+  for (const auto& o : room.openings)
+    if (o.wall == wi && heights_meet(o.bottom, o.top))
+      blocked.push_back({o.u - 0.5 * o.width - half, o.u + 0.5 * o.width + half});
+  for (size_t j = 0; j < scene.furniture.size(); ++j) {
+    const Item& o = scene.furniture[j];
+    if (int(j) == i || o.placement.kind != PlacementKind::kWall || !heights_meet(o.bottom(), o.top())) continue;
+    if (room.NearestWall(Vec2(o.location.x(), o.location.z())) != wi) continue;
+    double c = (Vec2(o.location.x(), o.location.z()) - w.inner_center).dot(w.u_axis);
+    blocked.push_back({c - 0.5 * o.dimensions.x() - half, c + 0.5 * o.dimensions.x() + half});
+  }
+  std::sort(blocked.begin(), blocked.end());
+  bool found = false;
+  double best = 0;
+  auto consider = [&](double a, double b) {
+    if (a > b) return;
+    double u = std::clamp(prefer, a, b);
+    if (!found || std::fabs(u - prefer) < std::fabs(best - prefer)) best = u;
+    found = true;
+  };
+  double start = lo;
+  for (const auto& [a, b] : blocked) {
+    consider(start, std::min(a, hi));
+    start = std::max(start, b);
+  }
+  consider(start, hi);
+  *u_out = best;
+  return found;
+}
+
 // The items of a failing result that the move may touch (roots of on: chains).
 std::vector<int> OffenderItems(const Scene& scene, const CheckResult& r) {
   std::vector<int> out;
@@ -295,6 +335,39 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       if (!Fits(m.scene, room, a, p, A.facing, 0.01)) continue;
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
       m.description = "widen the way past " + A.name + " (" + r.id + ")";
+      done = true;
+    } else if (c->kind == "wall_mount_solid") {
+      // A wall item over an opening slid along its wall to the nearest solid
+      // stretch, or (one time in three, or when its own wall has none) to a
+      // solid stretch of another wall.
+      std::vector<int> hung;
+      for (const auto& name : r.offenders) {
+        int i = scene.ItemIndex(name);
+        if (i >= 0 && !scene.furniture[i].fixed && scene.furniture[i].placement.kind == PlacementKind::kWall) hung.push_back(i);
+      }
+      if (hung.empty() || room.walls.empty()) continue;
+      // One of them, or all at once (the check fails while any is left).
+      if (hung.size() > 1 && UniformInt(rng, 2) == 0) hung = {hung[UniformInt(rng, int(hung.size()))]};
+      std::string names;
+      for (int a : hung) {
+        const Item& A = m.scene.furniture[a];
+        Vec2 p(A.location.x(), A.location.z());
+        int own = room.NearestWall(p);
+        int wi = own < 0 || UniformInt(rng, 3) == 0 ? UniformInt(rng, int(room.walls.size())) : own;
+        const WallInfo* w = &room.walls[wi];
+        double prefer = wi == own ? (p - w->inner_center).dot(w->u_axis) : Uniform(rng, -0.5 * w->length, 0.5 * w->length);
+        double u;
+        if (!SolidStretch(m.scene, room, a, wi, prefer, &u)) {
+          wi = UniformInt(rng, int(room.walls.size()));
+          w = &room.walls[wi];
+          if (!SolidStretch(m.scene, room, a, wi, Uniform(rng, -0.5 * w->length, 0.5 * w->length), &u)) continue;
+        }
+        Vec2 q = w->inner_center + u * w->u_axis + (0.5 * A.dimensions.z() + 0.005) * w->normal;
+        names += (names.empty() ? "" : ", ") + A.name + " on " + w->name;
+        PlaceItem(&m.scene, a, q.x(), q.y(), w->facing);
+      }
+      if (names.empty()) continue;
+      m.description = "hang " + names + " (solid wall, " + r.id + ")";
       done = true;
     } else if (c->kind == "door_approach_clear" && !who.empty() && UniformInt(rng, 3) != 0) {
       // Push an intruder straight out of the approach box it sits in.

@@ -13,6 +13,7 @@
 #include "dsl/scene_io.h"
 #include "solver/layout_solver.h"
 #include "solver/lexicographic.h"
+#include "solver/targeted_moves.h"
 
 namespace f2s {
 namespace {
@@ -125,6 +126,45 @@ TEST(Solver, SquareItemsStaySquareThroughASqueeze) {
       std::cerr << "with free yaws " << askew << " of 5 items end askew\n";
     }
   }
+}
+
+// The aimed move for wall_mount_solid: a TV hung over the north window is
+// moved to a stretch of solid wall (its own, or another), flush and facing
+// into the room, and the exact checks agree.
+TEST(Solver, AWallItemOverAWindowIsHungOnSolidWall) {
+  const double W = 4.0, D = 3.5;
+  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
+                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  rs.push_back({{"name", "window_n"}, {"type", "window"}, {"location", {0.3, 1.5, -D / 2 - 0.03}},
+                {"dimensions", {1.6, 1.2, 0.05}}, {"facing", 180}});
+  rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {0.0, 1.05, D / 2 + 0.05}},
+                {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
+  Json furniture = Json::array({{{"name", "tv"}, {"orientation", "directional"}, {"location", {0.2, 1.4, -D / 2 + 0.03}},
+                                 {"dimensions", {1.2, 0.7, 0.06}}, {"facing", 180}, {"placement", "wall"}},
+                                {{"name", "mirror"}, {"orientation", "directional"}, {"location", {-1.4, 1.4, -D / 2 + 0.02}},
+                                 {"dimensions", {0.5, 0.8, 0.04}}, {"facing", 180}, {"placement", "wall"}}});
+  Scene scene = SceneFromJson({{"room_structure", rs}, {"furniture", furniture}}, "test.scene.json");
+  RoomModel room = BuildRoom(scene, "test.scene.json");
+  ConstraintSet set = ParseConstraints(
+      {{"format", "function2scene/constraints@1"},
+       {"constraints", Json::array({{{"id", "solid"}, {"criterion", "S2"}, {"kind", "wall_mount_solid"}},
+                                    {{"id", "flush"}, {"criterion", "S2"}, {"kind", "supported"}},
+                                    {{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"}}})}},
+      "test.constraints.json");
+  BindToScene(set, scene);
+  Evaluation before = Evaluate(scene, room, set);
+  ASSERT_FALSE(before.t1_all_pass());
+  int hung = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    std::mt19937 rng(seed);
+    for (const Move& m : ProposeTargetedMoves(scene, room, set, before, 1, &rng, 4)) {
+      if (m.description.rfind("hang tv", 0) != 0) continue;  // the TV alone: the mirror is fine
+      ++hung;
+      Evaluation after = Evaluate(m.scene, room, set);
+      EXPECT_TRUE(after.t1_all_pass()) << m.description << ": " << SceneToJson(m.scene)["furniture"].dump();
+    }
+  }
+  EXPECT_GT(hung, 0);
 }
 
 TEST(Solver, AnUnreachableItemCountsAsOneFailureOfItsTier) {
