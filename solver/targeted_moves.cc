@@ -55,8 +55,9 @@ bool Movable(const Item& it) {
          it.placement.kind != PlacementKind::kOn;
 }
 
-// Puts a on one side of b (random side, random spot along it) with an edge
-// gap in [lo, hi], turned toward b when `face`; only where it fits.
+// Puts a on one side of b (random side, random spot along it; the front of
+// a directional b first when a is to face it) with an edge gap in [lo, hi],
+// turned toward b when `face`; only where it fits.
 bool PlaceBeside(Scene* scene, const RoomModel& room, int a, int b, double lo, double hi, bool face,
                  std::mt19937* rng) {
   const Item& B = scene->furniture[b];
@@ -64,8 +65,11 @@ bool PlaceBeside(Scene* scene, const RoomModel& room, int a, int b, double lo, d
   Pose2<double> pb = PoseFromFacing(B.location.x(), B.location.z(), B.facing);
   double g_lo = lo + 0.02, g_hi = std::isfinite(hi) ? hi - 0.02 : lo + 0.5;
   if (g_hi < g_lo) g_lo = g_hi = std::isfinite(hi) ? 0.5 * (lo + hi) : lo;
+  // A seat turned to a directional partner (a desk, a vanity) belongs at
+  // its front, where it is used: tried there first.
+  bool front_first = face && B.orientation == Orientation::kDirectional;
   for (int tries = 0; tries < 40; ++tries) {
-    int side = UniformInt(rng, 4);  // front, back, right, left of b
+    int side = front_first && tries < 20 ? 0 : UniformInt(rng, 4);  // front, back, right, left of b
     Vec2 n = side == 0 ? pb.front() : side == 1 ? Vec2(-pb.front()) : side == 2 ? pb.right() : Vec2(-pb.right());
     Vec2 t(-n.y(), n.x());
     double half_n = side < 2 ? 0.5 * B.dimensions.z() : 0.5 * B.dimensions.x();
