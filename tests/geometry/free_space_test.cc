@@ -1,5 +1,5 @@
-// geometry/free_space: free area (the slab sweep, held to CGAL's exact
-// Booleans) and free rectangles (CGAL), and the memo in front of the latter
+// geometry/free_space: free area and free rectangles (the slab sweep, held
+// to CGAL's exact Booleans), and the memo in front of free rectangles
 // returning exactly what the computation does.
 #include "geometry/free_space.h"
 

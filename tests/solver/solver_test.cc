@@ -97,7 +97,8 @@ TEST(Solver, FlawedDraftEndsWithT1Passing) {
 
 // A squeeze Ceres would settle by turning items a few degrees: items that
 // start square to the walls end square (docs/solver.md "Square items stay
-// square"), and the path still opens.
+// square") with T1 met; with free yaws some end askew (printed, not
+// asserted: how many depends on the run).
 TEST(Solver, SquareItemsStaySquareThroughASqueeze) {
   Json cons = BasicConstraints();
   cons.push_back({{"id", "path"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
