@@ -4,8 +4,10 @@
 // vertex and at every crossing of two boundaries, so inside a slab no edges
 // cross and the free part is a stack of trapezoids, found by counting which
 // boundaries lie below. Double precision, no CGAL: use_face_open asks this
-// for every target on every check and every compile of its terms, and the
-// exact Booleans (FreeAreaCgal) took a sixth of a whole solve.
+// for every target on every check and every compile of its terms, and
+// zone_free's free rectangles (geometry/free_space.h) for every failing
+// zone; CGAL's exact Booleans (FreeAreaCgal) took a sixth of a whole solve
+// and stay as the tests' reference.
 #include <vector>
 
 #include "geometry/polygon.h"
