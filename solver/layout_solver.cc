@@ -471,11 +471,14 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if (moves.empty()) break;
     std::vector<Scene> trials(moves.size());
     std::vector<Evaluation> evals(moves.size());
+    // While T1 fails it decides every comparison: candidates are solved for
+    // T1 alone (the soft tiers' pull broke T1 further in crowded rooms).
+    const bool t1_only = best_eval.tiers[1].failed > 0;
     auto run = [&](size_t k) {
       Scene t = moves[k].scene;
       Solver::Multipliers local = s.rho;
       std::vector<IterationRecord> trace;
-      for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, 6, outer, 80, &local, &trace);
+      for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace);
       s.SolveWith(&t, 1, 2, 100, &local, &trace);
       EvaluateOptions eo;
       eo.want_paths = false;
