@@ -118,10 +118,6 @@ FreeRegion FreeAreaBySweep(const Polygon& floor, const ConvexPolygon& region, co
       cx += tx;
       cz += tz;
       if (pieces && ta > 1e-12) pieces->push_back(Vec2(tx / ta, tz / ta));
-      if (ta > out.witness_area) {
-        out.witness_area = ta;
-        out.witness = Vec2(tx / ta, tz / ta);
-      }
     }
   }
   out.area = area;

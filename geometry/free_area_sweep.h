@@ -19,10 +19,6 @@ using ConvexPolygon = std::vector<Vec2>;
 struct FreeRegion {
   double area = 0;
   Vec2 centroid = Vec2::Zero();  // zero when the area is
-  // A point strictly inside the region: the centroid of the largest
-  // trapezoid of the sweep (of area `witness_area`); zero when empty.
-  Vec2 witness = Vec2::Zero();
-  double witness_area = 0;
 };
 
 // `region` (convex) may be empty for the whole floor. Obstacles and region

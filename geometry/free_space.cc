@@ -275,12 +275,13 @@ FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<
   // of those, by the slab sweep.
   Vec2 ax(std::cos(angle), std::sin(angle)), az(-std::sin(angle), std::cos(angle));
   ConvexPolygon rect = {hw * ax + hd * az, -hw * ax + hd * az, -hw * ax - hd * az, hw * ax - hd * az};
-  if (ConvexHull(center_region).size() < 3) return out;
+  ConvexPolygon centres = ConvexHull(center_region);
+  if (centres.size() < 3) return out;
   std::vector<ConvexPolygon> blocked;
   for (size_t i = 0; i < floor.size(); ++i) blocked.push_back(MinkowskiSum({floor.EdgeStart(i), floor.EdgeEnd(i)}, rect));
   for (const auto& o : obstacles) blocked.push_back(MinkowskiSum(ConvexHull(o), rect));
   std::vector<Vec2> pieces;
-  FreeRegion feasible = FreeAreaBySweep(floor, center_region, blocked, &pieces);
+  FreeRegion feasible = FreeAreaBySweep(floor, centres, blocked, &pieces);
   out.feasible_area = feasible.area;
   if (feasible.area <= 1e-10 || pieces.empty()) return out;
   // The centre: of the trapezoids' centroids (at most 400, evenly spaced),
@@ -288,7 +289,7 @@ FreeRectangle FindFreeRectangleUncached(const Polygon& floor, const std::vector<
   // rectangle found is the one with most room to spare, not a sliver's.
   std::vector<ConvexPolygon> rings = blocked;
   rings.push_back(floor.vertices());
-  rings.push_back(ConvexHull(center_region));
+  rings.push_back(centres);
   double best = -1;
   size_t step = std::max<size_t>(1, pieces.size() / 400);
   for (size_t k = 0; k < pieces.size(); k += step) {

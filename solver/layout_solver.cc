@@ -189,19 +189,28 @@ struct Solver {
     return rec;
   }
 
-  // Snaps *yaw to a room axis (a wall's direction or a quarter turn of it)
-  // when it is within 0.25 deg of one; false when it is askew.
-  bool SnapToRoomAxis(double* yaw) const {
+  // The room axis nearest `yaw`: the closest quarter turn of any wall's
+  // direction (yaw itself in a room without walls).
+  double NearestRoomAxis(double yaw) const {
+    double best = yaw, off = 1e9;
     for (const auto& w : room.walls) {
-      double q = 0.5 * kPi;
-      double ref = FacingToYaw(w.facing);
-      double k = std::round((*yaw - ref) / q);
-      if (std::fabs(*yaw - ref - k * q) <= DegToRad(0.25)) {
-        *yaw = ref + k * q;
-        return true;
+      double q = 0.5 * kPi, ref = FacingToYaw(w.facing);
+      double axis = ref + std::round((yaw - ref) / q) * q;
+      if (std::fabs(axis - yaw) < off) {
+        off = std::fabs(axis - yaw);
+        best = axis;
       }
     }
-    return false;
+    return best;
+  }
+
+  // Snaps *yaw onto its nearest room axis when within 0.25 deg of it; false
+  // when it is askew.
+  bool SnapToRoomAxis(double* yaw) const {
+    double axis = NearestRoomAxis(*yaw);
+    if (std::fabs(axis - *yaw) > DegToRad(0.25)) return false;
+    *yaw = axis;
+    return true;
   }
 
   // Turns every movable floor item within max_deg of a room axis onto it;
@@ -211,18 +220,9 @@ struct Solver {
     for (auto& it : scene->furniture) {
       if (it.fixed || it.placement.kind != PlacementKind::kFloor) continue;
       auto square = [&](double* facing) {
-        // The nearest quarter turn of any wall's direction.
-        double yaw = FacingToYaw(*facing), snapped = yaw, off = 1e9;
-        for (const auto& w : room.walls) {
-          double q = 0.5 * kPi, ref = FacingToYaw(w.facing);
-          double cand = ref + std::round((yaw - ref) / q) * q;
-          if (std::fabs(cand - yaw) < off) {
-            off = std::fabs(cand - yaw);
-            snapped = cand;
-          }
-        }
-        if (std::fabs(snapped - yaw) > DegToRad(0.25) && std::fabs(snapped - yaw) <= DegToRad(max_deg)) {
-          *facing = YawToFacing(snapped);
+        double yaw = FacingToYaw(*facing), off = std::fabs(NearestRoomAxis(yaw) - yaw);
+        if (off > DegToRad(0.25) && off <= DegToRad(max_deg)) {
+          *facing = YawToFacing(NearestRoomAxis(yaw));
           any = true;
         }
       };

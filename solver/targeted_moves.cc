@@ -357,15 +357,16 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
         const Item& A = m.scene.furniture[a];
         Vec2 p(A.location.x(), A.location.z());
         int own = room.NearestWall(p);
+        // Its own wall near where it hangs, else a random spot of a random wall.
+        auto try_wall = [&](int wi, double* u) {
+          const WallInfo& w = room.walls[wi];
+          double prefer = wi == own ? (p - w.inner_center).dot(w.u_axis) : Uniform(rng, -0.5 * w.length, 0.5 * w.length);
+          return SolidStretch(m.scene, room, a, wi, prefer, u);
+        };
         int wi = own < 0 || UniformInt(rng, 3) == 0 ? UniformInt(rng, int(room.walls.size())) : own;
-        const WallInfo* w = &room.walls[wi];
-        double prefer = wi == own ? (p - w->inner_center).dot(w->u_axis) : Uniform(rng, -0.5 * w->length, 0.5 * w->length);
         double u;
-        if (!SolidStretch(m.scene, room, a, wi, prefer, &u)) {
-          wi = UniformInt(rng, int(room.walls.size()));
-          w = &room.walls[wi];
-          if (!SolidStretch(m.scene, room, a, wi, Uniform(rng, -0.5 * w->length, 0.5 * w->length), &u)) continue;
-        }
+        if (!try_wall(wi, &u) && !try_wall(wi = UniformInt(rng, int(room.walls.size())), &u)) continue;
+        const WallInfo* w = &room.walls[wi];
         Vec2 q = w->inner_center + u * w->u_axis + (0.5 * A.dimensions.z() + 0.005) * w->normal;
         names += (names.empty() ? "" : ", ") + A.name + " on " + w->name;
         PlaceItem(&m.scene, a, q.x(), q.y(), w->facing);
