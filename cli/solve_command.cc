@@ -1,5 +1,5 @@
 // f2s solve SCENE CONSTRAINTS -o solved.json [--report r.json] [--seed N]
-//   [--threads N] [--time-limit S] [--hygiene-rank N] [--search-rounds N] [--free-yaw] [--trace trace.csv] [--on-interrupt save|discard]
+//   [--threads N] [--time-limit S] [--hygiene-rank N] [--search-rounds N] [--search-radius M] [--free-yaw] [--trace trace.csv] [--on-interrupt save|discard]
 #include <signal.h>
 #include <unistd.h>
 
@@ -80,6 +80,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     std::string on_interrupt = "discard";
     bool free_yaw = false;
     int search_rounds = SolveOptions{}.search_rounds;
+    double search_radius = SolveOptions{}.search_radius_m;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("scene", o->scene, "scene file")->required();
@@ -96,6 +97,9 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--search-rounds", o->search_rounds,
                   "search (and hygiene) rounds without an accepted move before the stage stops")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--search-radius", o->search_radius,
+                  "a search candidate's solve frees the moved items and those within this many metres of them "
+                  "(default 1.0; negative: every item)");
   cmd->add_flag("--free-yaw", o->free_yaw,
                "let Ceres turn items that are square to the walls (default: only discrete moves turn them)");
   cmd->add_option("--trace", o->trace, "per-iteration convergence trace (CSV)");
@@ -116,6 +120,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     so.hygiene_rank = o->hygiene_rank;
     so.hold_square_yaw = !o->free_yaw;
     so.search_rounds = o->search_rounds;
+    so.search_radius_m = o->search_radius;
     so.cancel = &g_interrupted;
     // Loading is not interruptible (the default action ends it); the solve
     // and the writes are. A second signal during the writes ends the process

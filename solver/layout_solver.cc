@@ -15,6 +15,7 @@
 #include "costs/relation_costs.h"
 #include "solver/hygiene.h"
 #include "solver/lexicographic.h"
+#include "solver/move_util.h"
 #include "solver/moves.h"
 #include "solver/pose_table.h"
 #include "solver/term_builder.h"
@@ -86,9 +87,10 @@ struct Solver {
   // multipliers and traces.
   // `extra` (solver/hygiene) adds every term of another set at `extra_weight`,
   // below the lexicographic weights of the file's tiers.
+  // `free_items` (per item, when given): only those items' blocks vary.
   TierRecord SolveWith(Scene* scene, int tier, int outer, int max_iterations, Multipliers* rho,
                        std::vector<IterationRecord>* trace, const ConstraintSet* extra = nullptr,
-                       double extra_weight = 1.0) const {
+                       double extra_weight = 1.0, const std::vector<char>* free_items = nullptr) const {
     auto t_build = Clock::now();
     ReattachChildren(scene, relatives);
     PoseTable poses(*scene, set, &relatives);
@@ -136,7 +138,7 @@ struct Solver {
         problem.AddResidualBlock(StayCost::Create(s.p.data(), 0.02, 0.02), nullptr, s.p.data());
         problem.AddResidualBlock(SnapYawCost::Create(ref, 0.05), nullptr, s.p.data());
       }
-      bool fixed = s.fixed;
+      bool fixed = s.fixed || (free_items && s.item >= 0 && !(*free_items)[s.item]);
       if (fixed) problem.SetParameterBlockConstant(s.p.data());
       else if (s.item < 0) problem.SetManifold(s.p.data(), new ceres::SubsetManifold(3, {2}));  // zone yaw held
       else if (hold_yaw && SnapToRoomAxis(&s.p[2]))
@@ -478,11 +480,24 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       Scene t = moves[k].scene;
       Solver::Multipliers local = s.rho;
       std::vector<IterationRecord> trace;
-      for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace);
-      s.SolveWith(&t, 1, 2, 100, &local, &trace);
+      std::vector<char> near = ItemsNearMove(best, t, opt.search_radius_m);
+      const std::vector<char>* free_items = opt.search_radius_m >= 0 ? &near : nullptr;
+      for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace, nullptr, 1.0, free_items);
+      s.SolveWith(&t, 1, 2, 100, &local, &trace, nullptr, 1.0, free_items);
       EvaluateOptions eo;
       eo.want_paths = false;
       evals[k] = Evaluate(t, room, set, eo);
+      // A candidate that breaks T1 loses to the incumbent whatever else it
+      // gains: the move is tried once more as made, solved for T1 alone.
+      if (!t1_only && evals[k].tiers[1].failed > 0) {
+        Scene u = moves[k].scene;
+        for (int outer = 0; outer < 2; ++outer) s.SolveWith(&u, 1, outer, 100, &local, &trace, nullptr, 1.0, free_items);
+        Evaluation ue = Evaluate(u, room, set, eo);
+        if (TierScore::Of(ue).BetterThan(TierScore::Of(evals[k]))) {
+          t = std::move(u);
+          evals[k] = std::move(ue);
+        }
+      }
       trials[k] = std::move(t);
     };
     RunCandidates(moves.size(), opt.threads, run);
@@ -493,6 +508,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
         std::string f;
         for (int t = 1; t <= 6; ++t) f += " " + std::to_string(sc.failures[t]);
+        for (const auto& r : evals[k].results)
+          if (r.tier == 1 && r.fail()) { f += " [" + r.id + " " + r.detail; for (const auto& o : r.offenders) f += " " + o; f += "]"; }
         log("  candidate " + moves[k].description + ": failures per tier" + f);
       }
       if (sc.BetterThan(pick_score)) { pick = int(k); pick_score = sc; }

@@ -26,6 +26,11 @@ struct SolveOptions {
   int threads = 1;           // search candidates solved in parallel
   int search_rounds = 12;    // rounds without an accepted move before the search (or hygiene) stops
   int search_batch = 4;      // candidate moves per round
+  // A search candidate is solved with only the items its move changed and
+  // those within this distance of them free, the rest held where they are
+  // (negative: every item free). Keeps a move's solve from dragging the
+  // whole room off what the tier stages settled.
+  double search_radius_m = 1.0;
   // solver/hygiene's place in the order: below the file's tiers 1..rank,
   // above the rest (6: below every tier, never costing a pass).
   int hygiene_rank = 6;

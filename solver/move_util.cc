@@ -1,5 +1,6 @@
 #include "solver/move_util.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/sat.h"
@@ -29,6 +30,11 @@ void PlaceItem(Scene* scene, int i, double x, double z, double facing) {
 }
 
 bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing, double margin, int ignore) {
+  return FitsIgnoring(scene, room, i, p, facing, margin, ignore < 0 ? std::vector<int>{} : std::vector<int>{ignore});
+}
+
+bool FitsIgnoring(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing, double margin,
+                  const std::vector<int>& ignore) {
   const Item& it = scene.furniture[i];
   Box core{PoseFromFacing(p.x(), p.y(), facing), 0.5 * it.dimensions.x(), 0.5 * it.dimensions.z()};
   if (BoxOutsideDepth(core, room.floor) > 0) return false;
@@ -45,7 +51,8 @@ bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, doubl
   }
   for (size_t j = 0; j < scene.furniture.size(); ++j) {
     const Item& o = scene.furniture[j];
-    if (int(j) == i || int(j) == ignore || o.placement.kind == PlacementKind::kOn ||
+    if (int(j) == i || std::find(ignore.begin(), ignore.end(), int(j)) != ignore.end() ||
+        o.placement.kind == PlacementKind::kOn ||
         o.placement.kind == PlacementKind::kCeiling || o.category == "rug")
       continue;
     if (std::min(it.top(), o.top()) - std::max(it.bottom(), o.bottom()) <= 0) continue;
@@ -53,6 +60,32 @@ bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, doubl
     if (BoxBoxPenetration(b, ob) > 0) return false;
   }
   return true;
+}
+
+std::vector<char> ItemsNearMove(const Scene& before, const Scene& after, double radius) {
+  const size_t n = after.furniture.size();
+  std::vector<char> moved(n, 0), near(n, 0);
+  auto same = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() < 1e-9; };
+  for (size_t i = 0; i < n && i < before.furniture.size(); ++i) {
+    const Item &a = before.furniture[i], &b = after.furniture[i];
+    bool changed = !same(a.location, b.location) || AngleDiffDeg(a.facing, b.facing) > 1e-9 || a.poses.size() != b.poses.size();
+    for (const auto& [mode, p] : b.poses) {
+      auto q = a.poses.find(mode);
+      changed = changed || q == a.poses.end() || !same(q->second.location, p.location);
+    }
+    moved[i] = near[i] = changed;
+  }
+  auto reach = [](const Item& it) { return 0.5 * std::hypot(it.dimensions.x(), it.dimensions.z()); };
+  for (size_t i = 0; i < n; ++i) {
+    if (!moved[i]) continue;
+    const Item& m = after.furniture[i];
+    for (size_t j = 0; j < n; ++j) {
+      const Item& o = after.furniture[j];
+      double d = std::hypot(m.location.x() - o.location.x(), m.location.z() - o.location.z());
+      if (d - reach(m) - reach(o) < radius) near[j] = 1;
+    }
+  }
+  return near;
 }
 
 int RootItem(const Scene& scene, int i) {

@@ -4,6 +4,7 @@
 // on: children along, and a quick free-spot test.
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "dsl/room.h"
 #include "dsl/scene.h"
@@ -26,6 +27,14 @@ void PlaceItem(Scene* scene, int i, double x, double z, double facing);
 // count (a chair's own table, say).
 bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing, double margin = 0.05,
           int ignore = -1);
+// The same with several items that do not count (a cluster moving as one).
+bool FitsIgnoring(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing, double margin,
+                  const std::vector<int>& ignore);
+
+// Per item of `after`: whether a move from `before` changed its pose (or a
+// per-mode pose), or it stands within `radius` of one that changed
+// (bounding circles). A candidate is solved with only these items free.
+std::vector<char> ItemsNearMove(const Scene& before, const Scene& after, double radius);
 
 // The item an on: chain rests on (i itself when it stands on its own).
 int RootItem(const Scene& scene, int i);

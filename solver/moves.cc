@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "solver/group_moves.h"
 #include "solver/move_util.h"
 #include "solver/targeted_moves.h"
 
@@ -39,6 +40,9 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
     if (std::find(items.begin(), items.end(), i) == items.end()) items.push_back(i);
   }
   if (items.empty()) return moves;
+  // A cluster moved as one, about one batch in two (solver/group_moves.h).
+  if (int(moves.size()) < max_moves && UniformInt(rng, 2) == 0)
+    for (auto& m : ProposeGroupMoves(scene, room, set, items, rng, 1)) moves.push_back(std::move(m));
   Vec2 lo, hi;
   room.floor.BoundingBox(&lo, &hi);
   for (int attempt = 0; attempt < 4 * max_moves && int(moves.size()) < max_moves; ++attempt) {

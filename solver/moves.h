@@ -3,7 +3,8 @@
 // itself (it is local), proposed for the items that break the lowest failing
 // tier: another wall for items that stand against one, quarter turns,
 // swapping two items of similar size, a jump to a random free spot, an
-// askew item squared up to its nearest wall; and
+// askew item squared up to its nearest wall; a whole cluster moved rigidly
+// (solver/group_moves.h); and
 // about half of each batch aimed at single failing constraints
 // (solver/targeted_moves.h).
 #include <random>

@@ -3,8 +3,10 @@
 // gives the same scene for any thread count, infeasible inputs end cleanly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <random>
 
 #include "checks/evaluate.h"
@@ -12,7 +14,9 @@
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
 #include "solver/layout_solver.h"
+#include "solver/group_moves.h"
 #include "solver/lexicographic.h"
+#include "solver/move_util.h"
 #include "solver/targeted_moves.h"
 
 namespace f2s {
@@ -166,6 +170,61 @@ TEST(Solver, AWallItemOverAWindowIsHungOnSolidWall) {
     }
   }
   EXPECT_GT(hung, 0);
+}
+
+// A cluster moved as one keeps every member where it was relative to the
+// anchor (distance and relative bearing); a relocated or re-walled group
+// lands inside the floor touching nothing outside it.
+TEST(Solver, GroupMovesCarryAClusterRigidly) {
+  Case c = MakeCase(5.0, 4.0,
+                    {{"desk", -1.6, -1.65, 1.2, 0.6, 180}, {"chair", -1.45, -1.0, 0.5, 0.5, 10},
+                     {"shelf", 1.9, -1.75, 0.9, 0.4, 180}, {"basket", 1.2, -1.7, 0.4, 0.4, 180},
+                     {"sofa", 0.5, 0.6, 1.8, 0.8, 0}},
+                    BasicConstraints());
+  c.set.clusters.push_back(Cluster{"work", "desk", {"chair"}});
+  c.set.clusters.push_back(Cluster{"store", "shelf", {"basket"}});
+  const int desk = c.scene.ItemIndex("desk"), chair = c.scene.ItemIndex("chair");
+  auto relative = [&](const Scene& s) {
+    const Item &d = s.furniture[desk], &ch = s.furniture[chair];
+    Vec2 local = PoseFromFacing(d.location.x(), d.location.z(), d.facing).ToLocal(Vec2(ch.location.x(), ch.location.z()));
+    return std::make_pair(local, NormalizeBearing(ch.facing - d.facing));
+  };
+  const auto before = relative(c.scene);
+  std::map<std::string, int> kinds;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    std::mt19937 rng(seed);
+    for (const Move& m : ProposeGroupMoves(c.scene, c.room, c.set, {desk}, &rng, 2)) {
+      kinds[m.description.substr(0, m.description.find(' '))]++;
+      auto after = relative(m.scene);
+      EXPECT_NEAR((after.first - before.first).norm(), 0.0, 1e-9) << m.description;
+      EXPECT_NEAR(AngleDiffDeg(after.second, before.second), 0.0, 1e-9) << m.description;
+      if (m.description.rfind("relocate", 0) == 0 || m.description.rfind("move", 0) == 0) {
+        for (int i : {desk, chair}) {
+          const Item& it = m.scene.furniture[i];
+          EXPECT_TRUE(FitsIgnoring(m.scene, c.room, i, Vec2(it.location.x(), it.location.z()), it.facing, 0.0, {desk, chair}))
+              << m.description;
+        }
+      }
+    }
+  }
+  for (const char* k : {"relocate", "move", "turn", "swap"}) EXPECT_GT(kinds[k], 0) << k;
+}
+
+// A search candidate frees what its move changed and what stands near it.
+TEST(Solver, ACandidateFreesTheMovedItemsAndTheirNeighbours) {
+  Case c = MakeCase(6.0, 5.0,
+                    {{"desk", -2.0, -2.0, 1.2, 0.6, 180}, {"chair", -2.0, -1.3, 0.5, 0.5, 0},
+                     {"shelf", 2.5, -2.2, 0.8, 0.4, 180}, {"sofa", 1.5, 1.5, 1.8, 0.8, 0}},
+                    BasicConstraints());
+  Scene moved = c.scene;
+  PlaceItem(&moved, moved.ItemIndex("desk"), -1.9, -2.0, 180);
+  std::vector<char> free_items = ItemsNearMove(c.scene, moved, 1.0);
+  EXPECT_TRUE(free_items[moved.ItemIndex("desk")]);
+  EXPECT_TRUE(free_items[moved.ItemIndex("chair")]);   // 0.1 m from the desk
+  EXPECT_FALSE(free_items[moved.ItemIndex("shelf")]);  // across the room
+  EXPECT_FALSE(free_items[moved.ItemIndex("sofa")]);
+  std::vector<char> none = ItemsNearMove(c.scene, c.scene, 1.0);
+  EXPECT_TRUE(std::none_of(none.begin(), none.end(), [](char f) { return f; }));
 }
 
 TEST(Solver, AnUnreachableItemCountsAsOneFailureOfItsTier) {

@@ -1,0 +1,142 @@
+#include "solver/group_moves.h"
+
+#include <algorithm>
+
+#include "geometry/pose.h"
+#include "solver/move_util.h"
+
+namespace f2s {
+
+namespace {
+
+bool Movable(const Item& it) { return !it.fixed && it.placement.kind == PlacementKind::kFloor; }
+
+// Where each member of `group` would stand with the anchor at (x, z, facing).
+struct GroupPose {
+  std::vector<Vec2> at;
+  std::vector<double> facing;
+};
+
+GroupPose PoseOf(const Scene& scene, const std::vector<int>& group, double x, double z, double facing) {
+  const Item& a = scene.furniture[group[0]];
+  Pose2<double> before = PoseFromFacing(a.location.x(), a.location.z(), a.facing);
+  Pose2<double> after = PoseFromFacing(x, z, facing);
+  GroupPose g;
+  for (int k : group) {
+    const Item& it = scene.furniture[k];
+    Vec2 local = before.ToLocal(Vec2(it.location.x(), it.location.z()));
+    g.at.push_back(after.ToWorld(local.x(), local.y()));
+    g.facing.push_back(NormalizeBearing(it.facing + facing - a.facing));
+  }
+  return g;
+}
+
+bool GroupFits(const Scene& scene, const RoomModel& room, const std::vector<int>& group, const GroupPose& g,
+               const std::vector<int>& ignore) {
+  for (size_t k = 0; k < group.size(); ++k)
+    if (!FitsIgnoring(scene, room, group[k], g.at[k], g.facing[k], 0.02, ignore)) return false;
+  return true;
+}
+
+std::string Label(const Scene& scene, const std::vector<int>& group) {
+  return scene.furniture[group[0]].name + " with " + std::to_string(group.size() - 1) +
+         (group.size() == 2 ? " member" : " members");
+}
+
+}  // namespace
+
+std::vector<int> ClusterGroup(const Scene& scene, const Cluster& cluster) {
+  std::vector<int> group;
+  int a = scene.ItemIndex(cluster.anchor);
+  if (a < 0) return group;
+  a = RootItem(scene, a);
+  if (!Movable(scene.furniture[a])) return group;
+  group.push_back(a);
+  for (const auto& name : cluster.members) {
+    int i = scene.ItemIndex(name);
+    if (i < 0) continue;
+    i = RootItem(scene, i);
+    if (Movable(scene.furniture[i]) && std::find(group.begin(), group.end(), i) == group.end()) group.push_back(i);
+  }
+  if (group.size() < 2) group.clear();  // one item: the single-item moves cover it
+  return group;
+}
+
+void PlaceGroup(Scene* scene, const std::vector<int>& group, double x, double z, double facing) {
+  GroupPose g = PoseOf(*scene, group, x, z, facing);
+  for (size_t k = 0; k < group.size(); ++k) PlaceItem(scene, group[k], g.at[k].x(), g.at[k].y(), g.facing[k]);
+}
+
+std::vector<Move> ProposeGroupMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
+                                    const std::vector<int>& items, std::mt19937* rng, int max_moves) {
+  std::vector<std::vector<int>> all, hit;
+  for (const auto& c : set.clusters) {
+    std::vector<int> g = ClusterGroup(scene, c);
+    if (g.empty()) continue;
+    all.push_back(g);
+    if (std::any_of(g.begin(), g.end(), [&](int i) { return std::find(items.begin(), items.end(), i) != items.end(); }))
+      hit.push_back(g);
+  }
+  std::vector<Move> moves;
+  if (hit.empty()) return moves;
+  Vec2 lo, hi;
+  room.floor.BoundingBox(&lo, &hi);
+  for (int attempt = 0; attempt < 4 * max_moves && int(moves.size()) < max_moves; ++attempt) {
+    const std::vector<int>& g = hit[UniformInt(rng, int(hit.size()))];
+    const Item& a = scene.furniture[g[0]];
+    Move m{"", scene};
+    int kind = UniformInt(rng, 4);
+    if (kind == 0) {
+      // A free spot for the whole group, any quarter turn.
+      bool ok = false;
+      for (int tries = 0; tries < 60 && !ok; ++tries) {
+        Vec2 p(Uniform(rng, lo.x(), hi.x()), Uniform(rng, lo.y(), hi.y()));
+        double f = NormalizeBearing(a.facing + 90.0 * UniformInt(rng, 4));
+        if (!room.floor.Contains(p) || !GroupFits(scene, room, g, PoseOf(scene, g, p.x(), p.y(), f), g)) continue;
+        PlaceGroup(&m.scene, g, p.x(), p.y(), f);
+        ok = true;
+      }
+      if (!ok) continue;
+      m.description = "relocate " + Label(scene, g);
+    } else if (kind == 1 && !room.walls.empty()) {
+      // The anchor's back against a wall, the members where they were around it.
+      const WallInfo& w = room.walls[UniformInt(rng, int(room.walls.size()))];
+      double half = 0.5 * a.dimensions.x();
+      if (w.length < 2 * half + 0.02) continue;
+      bool ok = false;
+      for (int tries = 0; tries < 24 && !ok; ++tries) {
+        double u = Uniform(rng, -0.5 * w.length + half + 0.01, 0.5 * w.length - half - 0.01);
+        Vec2 c = w.inner_center + u * w.u_axis + (0.5 * a.dimensions.z() + 0.01) * w.normal;
+        if (!GroupFits(scene, room, g, PoseOf(scene, g, c.x(), c.y(), w.facing), g)) continue;
+        PlaceGroup(&m.scene, g, c.x(), c.y(), w.facing);
+        ok = true;
+      }
+      if (!ok) continue;
+      m.description = "move " + Label(scene, g) + " to wall " + w.name;
+    } else if (kind == 2) {
+      // A quarter turn about the anchor, where it stands (the solve settles the rest).
+      int q = 1 + UniformInt(rng, 3);
+      PlaceGroup(&m.scene, g, a.location.x(), a.location.z(), a.facing + 90.0 * q);
+      m.description = "turn " + Label(scene, g) + " by " + std::to_string(90 * q) + " deg";
+    } else {
+      // Trade places with another cluster, each anchor taking the other's pose.
+      std::vector<const std::vector<int>*> others;
+      for (const auto& o : all) {
+        bool shared = std::any_of(o.begin(), o.end(), [&](int i) { return std::find(g.begin(), g.end(), i) != g.end(); });
+        if (!shared) others.push_back(&o);
+      }
+      if (others.empty()) continue;
+      const std::vector<int>& o = *others[UniformInt(rng, int(others.size()))];
+      const Item& b = scene.furniture[o[0]];
+      GroupPose ga = PoseOf(scene, g, b.location.x(), b.location.z(), b.facing);
+      GroupPose gb = PoseOf(scene, o, a.location.x(), a.location.z(), a.facing);
+      for (size_t k = 0; k < g.size(); ++k) PlaceItem(&m.scene, g[k], ga.at[k].x(), ga.at[k].y(), ga.facing[k]);
+      for (size_t k = 0; k < o.size(); ++k) PlaceItem(&m.scene, o[k], gb.at[k].x(), gb.at[k].y(), gb.facing[k]);
+      m.description = "swap " + Label(scene, g) + " and " + Label(scene, o);
+    }
+    moves.push_back(std::move(m));
+  }
+  return moves;
+}
+
+}  // namespace f2s
