@@ -606,8 +606,13 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
           evals[k] = Evaluate(t, room, set, eo);
         }
       } else {
-        s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene);
-        s.SolveWith(&t, 1, 1, 60, &local, &trace);
+        // Local like the search's candidates; the first round's "hygiene
+        // terms alone" moved nothing and frees every item.
+        std::vector<char> near = ItemsNearMove(best, t, opt.search_radius_m);
+        bool moved = std::find(near.begin(), near.end(), char(1)) != near.end();
+        const std::vector<char>* free_items = opt.search_radius_m >= 0 && moved ? &near : nullptr;
+        s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene, 1.0, free_items);
+        s.SolveWith(&t, 1, 1, 60, &local, &trace, nullptr, 1.0, free_items);
         evals[k] = Evaluate(t, room, set, eo);
       }
       hyg[k] = hygiene_eval(t);
