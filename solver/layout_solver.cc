@@ -477,6 +477,13 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     // T1 alone (the soft tiers' pull broke T1 further in crowded rooms).
     const bool t1_only = best_eval.tiers[1].failed > 0;
     auto run = [&](size_t k) {
+      // A candidate begun past the time limit is the incumbent (never better):
+      // one of a large room's rounds could otherwise run far past it.
+      if (s.OutOfTime()) {
+        trials[k] = best;
+        evals[k] = best_eval;
+        return;
+      }
       Scene t = moves[k].scene;
       Solver::Multipliers local = s.rho;
       std::vector<IterationRecord> trace;
@@ -489,7 +496,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       evals[k] = Evaluate(t, room, set, eo);
       // A candidate that breaks T1 loses to the incumbent whatever else it
       // gains: the move is tried once more as made, solved for T1 alone.
-      if (!t1_only && evals[k].tiers[1].failed > 0) {
+      if (!t1_only && evals[k].tiers[1].failed > 0 && !s.OutOfTime()) {
         Scene u = moves[k].scene;
         for (int outer = 0; outer < 2; ++outer) s.SolveWith(&u, 1, outer, 100, &local, &trace, nullptr, 1.0, free_items);
         Evaluation ue = Evaluate(u, room, set, eo);
@@ -526,6 +533,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     }
     round_s = Seconds(round_start);
   }
+
+  log("search: " + std::to_string(result.search_accepted) + " of " + std::to_string(result.search_trials) +
+      " candidates accepted, at " + std::to_string(Seconds(s.start)).substr(0, 5) + " s");
 
   // solver/hygiene: below the file's tiers 1..hygiene_rank (by default all
   // of them). Overlaps the file allows, items cut off from the entry: moves
@@ -593,6 +603,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     std::vector<Scene> trials(moves.size());
     std::vector<Evaluation> evals(moves.size()), hyg(moves.size());
     auto run = [&](size_t k) {
+      if (s.OutOfTime()) {  // the incumbent, as in the search
+        trials[k] = best;
+        evals[k] = best_eval;
+        hyg[k] = best_hyg;
+        return;
+      }
       Scene t = moves[k].scene;
       Solver::Multipliers local = s.rho;
       std::vector<IterationRecord> trace;
@@ -651,6 +667,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     round_s = Seconds(round_start);
   }
 
+  if (hygiene_on)
+    log("hygiene: " + std::to_string(result.hygiene_accepted) + " moves accepted, at " +
+        std::to_string(Seconds(s.start)).substr(0, 5) + " s");
   // Whole-degree facings, then a final T1 polish if rounding broke anything.
   ReattachChildren(&best, s.relatives);
   Scene rounded = best;

@@ -240,19 +240,28 @@ struct Builder {
     PathTerms(s, t, w);
   }
 
-  // Every target the exact check finds unreachable gets a path's terms from
-  // the origin to its use side.
+  // The targets the exact check finds unreachable get a path's terms from
+  // the origin to their use sides: the kMaxReachPaths nearest the origin
+  // (the frontier; the way to those beyond runs past them). A path costs
+  // its planning and a clearance search per waypoint: all 100 cut-off items
+  // of a crowded 200-item room took 20 s to compile.
+  static constexpr size_t kMaxReachPaths = 8;
   void Reachable() {
     CheckResult r = CheckReachable(*con, *ctx);
     if (!r.fail()) return;
     double w = con->Num("min_width_m");
     PathEnd s = ReachOrigin(*con, *ctx, w);
+    Vec2 origin = 0.5 * (s.segments[0].first + s.segments[0].second);
     double depth = std::max(0.3, 0.5 * w + 0.01);
+    std::vector<std::pair<double, int>> cut_off;
     for (const auto& it : r.data["items"]) {
       if (it["reachable"].get<bool>()) continue;
       int i = scene.ItemIndex(it["item"].get<std::string>());
-      if (i >= 0) PathTerms(s, ItemUseSideEnd(i, *ctx, depth), w);
+      if (i >= 0) cut_off.emplace_back((Center(i) - origin).norm(), i);
     }
+    std::sort(cut_off.begin(), cut_off.end());
+    if (cut_off.size() > kMaxReachPaths) cut_off.resize(kMaxReachPaths);
+    for (const auto& [d, i] : cut_off) PathTerms(s, ItemUseSideEnd(i, *ctx, depth), w);
   }
 
   void PathTerms(const PathEnd& s, const PathEnd& t, double w) {
