@@ -489,7 +489,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       std::vector<IterationRecord> trace;
       std::vector<char> near = ItemsNearMove(best, t, opt.search_radius_m);
       const std::vector<char>* free_items = opt.search_radius_m >= 0 ? &near : nullptr;
-      for (int outer = 0; outer < 2; ++outer) s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace, nullptr, 1.0, free_items);
+      for (int outer = 0; outer < 2; ++outer)
+        s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace, nullptr, 1.0, free_items);
       s.SolveWith(&t, 1, 2, 100, &local, &trace, nullptr, 1.0, free_items);
       EvaluateOptions eo;
       eo.want_paths = false;
@@ -498,7 +499,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       // gains: the move is tried once more as made, solved for T1 alone.
       if (!t1_only && evals[k].tiers[1].failed > 0 && !s.OutOfTime()) {
         Scene u = moves[k].scene;
-        for (int outer = 0; outer < 2; ++outer) s.SolveWith(&u, 1, outer, 100, &local, &trace, nullptr, 1.0, free_items);
+        for (int outer = 0; outer < 2; ++outer)
+          s.SolveWith(&u, 1, outer, 100, &local, &trace, nullptr, 1.0, free_items);
         Evaluation ue = Evaluate(u, room, set, eo);
         if (TierScore::Of(ue).BetterThan(TierScore::Of(evals[k]))) {
           t = std::move(u);
@@ -516,7 +518,11 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         std::string f;
         for (int t = 1; t <= 6; ++t) f += " " + std::to_string(sc.failures[t]);
         for (const auto& r : evals[k].results)
-          if (r.tier == 1 && r.fail()) { f += " [" + r.id + " " + r.detail; for (const auto& o : r.offenders) f += " " + o; f += "]"; }
+          if (r.tier == 1 && r.fail()) {
+            f += " [" + r.id + " " + r.detail;
+            for (const auto& o : r.offenders) f += " " + o;
+            f += "]";
+          }
         log("  candidate " + moves[k].description + ": failures per tier" + f);
       }
       if (sc.BetterThan(pick_score)) { pick = int(k); pick_score = sc; }

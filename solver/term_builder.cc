@@ -251,6 +251,7 @@ struct Builder {
     if (!r.fail()) return;
     double w = con->Num("min_width_m");
     PathEnd s = ReachOrigin(*con, *ctx, w);
+    if (s.segments.empty()) return;
     Vec2 origin = 0.5 * (s.segments[0].first + s.segments[0].second);
     double depth = std::max(0.3, 0.5 * w + 0.01);
     std::vector<std::pair<double, int>> cut_off;
