@@ -94,6 +94,11 @@ struct Solver {
     auto t_build = Clock::now();
     ReattachChildren(scene, relatives);
     PoseTable poses(*scene, set, &relatives);
+    // Held items are fixed for the term builder too: it drops every term
+    // among them only (they would be constant residuals).
+    if (free_items)
+      for (auto& sl : poses.slots())
+        if (sl.item >= 0 && !(*free_items)[sl.item]) sl.fixed = true;
     TermOptions to;
     to.max_tier = tier;
     std::vector<Term> terms = BuildTerms(*scene, room, set, &poses, to);
@@ -138,8 +143,7 @@ struct Solver {
         problem.AddResidualBlock(StayCost::Create(s.p.data(), 0.02, 0.02), nullptr, s.p.data());
         problem.AddResidualBlock(SnapYawCost::Create(ref, 0.05), nullptr, s.p.data());
       }
-      bool fixed = s.fixed || (free_items && s.item >= 0 && !(*free_items)[s.item]);
-      if (fixed) problem.SetParameterBlockConstant(s.p.data());
+      if (s.fixed) problem.SetParameterBlockConstant(s.p.data());
       else if (s.item < 0) problem.SetManifold(s.p.data(), new ceres::SubsetManifold(3, {2}));  // zone yaw held
       else if (hold_yaw && SnapToRoomAxis(&s.p[2]))
         // Square to the walls: turned only by discrete moves from here on.
