@@ -13,8 +13,8 @@
 #include "dsl/constraints_io.h"
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
-#include "solver/layout_solver.h"
 #include "solver/group_moves.h"
+#include "solver/layout_solver.h"
 #include "solver/lexicographic.h"
 #include "solver/move_util.h"
 #include "solver/targeted_moves.h"
@@ -186,7 +186,8 @@ TEST(Solver, GroupMovesCarryAClusterRigidly) {
   const int desk = c.scene.ItemIndex("desk"), chair = c.scene.ItemIndex("chair");
   auto relative = [&](const Scene& s) {
     const Item &d = s.furniture[desk], &ch = s.furniture[chair];
-    Vec2 local = PoseFromFacing(d.location.x(), d.location.z(), d.facing).ToLocal(Vec2(ch.location.x(), ch.location.z()));
+    Pose2<double> desk_pose = PoseFromFacing(d.location.x(), d.location.z(), d.facing);
+    Vec2 local = desk_pose.ToLocal(Vec2(ch.location.x(), ch.location.z()));
     return std::make_pair(local, NormalizeBearing(ch.facing - d.facing));
   };
   const auto before = relative(c.scene);
@@ -201,8 +202,8 @@ TEST(Solver, GroupMovesCarryAClusterRigidly) {
       if (m.description.rfind("relocate", 0) == 0 || m.description.rfind("move", 0) == 0) {
         for (int i : {desk, chair}) {
           const Item& it = m.scene.furniture[i];
-          EXPECT_TRUE(FitsIgnoring(m.scene, c.room, i, Vec2(it.location.x(), it.location.z()), it.facing, 0.0, {desk, chair}))
-              << m.description;
+          Vec2 at(it.location.x(), it.location.z());
+          EXPECT_TRUE(FitsIgnoring(m.scene, c.room, i, at, it.facing, 0.0, {desk, chair})) << m.description;
         }
       }
     }
