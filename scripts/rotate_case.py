@@ -61,7 +61,9 @@ def main():
         rotate_entry(e, deg)
     for e in scene.get("furniture", []):
         rotate_entry(e, deg)
-    for z in scene.get("zones", []) or []:
+    for z in scene.get("zones", []) or []:  # solver-recorded rectangles: centre [x, z]
+        if isinstance(z.get("center"), list) and len(z["center"]) == 2:
+            z["center"] = [round(v, 6) for v in rotate_xz(z["center"][0], z["center"][1], deg)]
         rotate_entry(z, deg)
     os.makedirs(out, exist_ok=True)
     json.dump(scene, open(os.path.join(out, "scene.json"), "w"), indent=1)

@@ -9,8 +9,6 @@ namespace f2s {
 
 namespace {
 
-bool Movable(const Item& it) { return !it.fixed && it.placement.kind == PlacementKind::kFloor; }
-
 // Where each member of `group` would stand with the anchor at (x, z, facing).
 struct GroupPose {
   std::vector<Vec2> at;
@@ -50,13 +48,13 @@ std::vector<int> ClusterGroup(const Scene& scene, const Cluster& cluster) {
   int a = scene.ItemIndex(cluster.anchor);
   if (a < 0) return group;
   a = RootItem(scene, a);
-  if (!Movable(scene.furniture[a])) return group;
+  if (!FloorMovable(scene.furniture[a])) return group;
   group.push_back(a);
   for (const auto& name : cluster.members) {
     int i = scene.ItemIndex(name);
     if (i < 0) continue;
     i = RootItem(scene, i);
-    if (Movable(scene.furniture[i]) && std::find(group.begin(), group.end(), i) == group.end()) group.push_back(i);
+    if (FloorMovable(scene.furniture[i]) && std::find(group.begin(), group.end(), i) == group.end()) group.push_back(i);
   }
   if (group.size() < 2) group.clear();  // one item: the single-item moves cover it
   return group;
@@ -101,12 +99,10 @@ std::vector<Move> ProposeGroupMoves(const Scene& scene, const RoomModel& room, c
     } else if (kind == 1 && !room.walls.empty()) {
       // The anchor's back against a wall, the members where they were around it.
       const WallInfo& w = room.walls[UniformInt(rng, int(room.walls.size()))];
-      double half = 0.5 * a.dimensions.x();
-      if (w.length < 2 * half + 0.02) continue;
       bool ok = false;
+      Vec2 c;
       for (int tries = 0; tries < 24 && !ok; ++tries) {
-        double u = Uniform(rng, -0.5 * w.length + half + 0.01, 0.5 * w.length - half - 0.01);
-        Vec2 c = w.inner_center + u * w.u_axis + (0.5 * a.dimensions.z() + 0.01) * w.normal;
+        if (!SpotAgainstWall(w, a, rng, &c)) break;
         if (!GroupFits(scene, room, g, PoseOf(scene, g, c.x(), c.y(), w.facing), g)) continue;
         PlaceGroup(&m.scene, g, c.x(), c.y(), w.facing);
         ok = true;

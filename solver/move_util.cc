@@ -88,6 +88,14 @@ std::vector<char> ItemsNearMove(const Scene& before, const Scene& after, double 
   return near;
 }
 
+bool SpotAgainstWall(const WallInfo& w, const Item& it, std::mt19937* rng, Vec2* centre) {
+  double half = 0.5 * it.dimensions.x();
+  if (w.length < 2 * half + 0.02) return false;
+  double u = Uniform(rng, -0.5 * w.length + half + 0.01, 0.5 * w.length - half - 0.01);
+  *centre = w.inner_center + u * w.u_axis + (0.5 * it.dimensions.z() + 0.01) * w.normal;
+  return true;
+}
+
 int RootItem(const Scene& scene, int i) {
   for (size_t guard = 0; guard <= scene.furniture.size() && scene.furniture[i].placement.kind == PlacementKind::kOn;
        ++guard) {

@@ -36,6 +36,15 @@ bool FitsIgnoring(const Scene& scene, const RoomModel& room, int i, const Vec2& 
 // (bounding circles). A candidate is solved with only these items free.
 std::vector<char> ItemsNearMove(const Scene& before, const Scene& after, double radius);
 
+// A floor item the search may move (not fixed; wall, ceiling and on: items
+// move otherwise or ride along).
+inline bool FloorMovable(const Item& it) { return !it.fixed && it.placement.kind == PlacementKind::kFloor; }
+
+// A random centre for `it` with its back against wall `w`, 1 cm off it and
+// its ends 1 cm inside the wall's; false (nothing drawn) when the wall is
+// too short.
+bool SpotAgainstWall(const WallInfo& w, const Item& it, std::mt19937* rng, Vec2* centre);
+
 // The item an on: chain rests on (i itself when it stands on its own).
 int RootItem(const Scene& scene, int i);
 

@@ -74,15 +74,10 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
     if (kind == 0 && wall_item && !room.walls.empty()) {
       // Back against another wall, at a random place along it.
       const WallInfo& w = room.walls[UniformInt(rng, int(room.walls.size()))];
-      double half = 0.5 * it.dimensions.x();
-      if (w.length < 2 * half + 0.02) continue;
       // A free stretch of that wall if there is one.
       Vec2 c;
-      for (int tries = 0; tries < 24; ++tries) {
-        double u = Uniform(rng, -0.5 * w.length + half + 0.01, 0.5 * w.length - half - 0.01);
-        c = w.inner_center + u * w.u_axis + (0.5 * it.dimensions.z() + 0.01) * w.normal;
-        if (Fits(scene, room, i, c, w.facing)) break;
-      }
+      if (!SpotAgainstWall(w, it, rng, &c)) continue;
+      for (int tries = 1; tries < 24 && !Fits(scene, room, i, c, w.facing); ++tries) SpotAgainstWall(w, it, rng, &c);
       PlaceItem(&m.scene, i, c.x(), c.y(), w.facing);
       m.description = "move " + it.name + " to wall " + w.name;
     } else if (kind == 1 && it.orientation != Orientation::kSymmetric) {

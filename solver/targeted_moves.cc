@@ -50,11 +50,6 @@ double HalfExtent(const Item& it, double facing, const Vec2& n) {
   return std::fabs(n.dot(p.right())) * 0.5 * it.dimensions.x() + std::fabs(n.dot(p.front())) * 0.5 * it.dimensions.z();
 }
 
-bool Movable(const Item& it) {
-  return !it.fixed && it.placement.kind != PlacementKind::kCeiling && it.placement.kind != PlacementKind::kWall &&
-         it.placement.kind != PlacementKind::kOn;
-}
-
 // Puts a on one side of b (random side, random spot along it; the front of
 // a directional b first when a is to face it) with an edge gap in [lo, hi],
 // turned toward b when `face`; only where it fits.
@@ -159,7 +154,7 @@ std::vector<int> OffenderItems(const Scene& scene, const CheckResult& r) {
     int i = scene.ItemIndex(name);
     if (i < 0) continue;
     i = RootItem(scene, i);
-    if (Movable(scene.furniture[i]) && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+    if (FloorMovable(scene.furniture[i]) && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
   }
   return out;
 }
@@ -234,7 +229,7 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       int a = FirstItem(scene, *c, "a"), b = FirstItem(scene, *c, "b");
       if (a < 0 || b < 0) continue;
       a = RootItem(scene, a);
-      if (!Movable(scene.furniture[a])) continue;
+      if (!FloorMovable(scene.furniture[a])) continue;
       const std::string rel = c->Str("relation", "parallel");
       const Item& A = scene.furniture[a];
       double best = A.facing, err = 1e9;
@@ -270,7 +265,7 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
         shift = out + 0.03 * out.normalized();  // 3 cm beyond contact
       } else {
         a = t;
-        if (!Movable(scene.furniture[a])) continue;
+        if (!FloorMovable(scene.furniture[a])) continue;
         Vec2 d = Centroid(Footprint(scene.furniture[t])) - Centroid(zone);
         if (d.norm() < 1e-9) continue;
         shift = d.normalized() * (z["intrusion_m"].get<double>() + 0.03);
@@ -293,8 +288,8 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       j = RootItem(scene, j);
       const Item &I = scene.furniture[i], &J = scene.furniture[j];
       double ai = I.dimensions.x() * I.dimensions.z(), aj = J.dimensions.x() * J.dimensions.z();
-      int a = (Movable(I) && (ai <= aj || !Movable(J))) ? i : j, b = a == i ? j : i;
-      if (!Movable(scene.furniture[a]) || a == b) continue;
+      int a = (FloorMovable(I) && (ai <= aj || !FloorMovable(J))) ? i : j, b = a == i ? j : i;
+      if (!FloorMovable(scene.furniture[a]) || a == b) continue;
       const Item& A = scene.furniture[a];
       std::vector<Vec2> fb = Footprint(scene.furniture[b]);
       Vec2 out = ConvexSeparation(fb, Footprint(A));
@@ -329,7 +324,7 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       int a = scene.ItemIndex(bl[UniformInt(rng, int(bl.size()))].get<std::string>());
       if (a < 0) continue;
       a = RootItem(scene, a);
-      if (!Movable(scene.furniture[a])) continue;
+      if (!FloorMovable(scene.furniture[a])) continue;
       const Item& A = scene.furniture[a];
       Vec2 neck(r.data["bottleneck"][0].get<double>(), r.data["bottleneck"][1].get<double>());
       Vec2 away = Centroid(Footprint(A)) - neck;
