@@ -52,6 +52,18 @@ CheckResult CheckHeatClearance(const Constraint&, const CheckContext&);
 // Penetration depth of two footprints when their height ranges overlap
 // (<= 0 when apart); a wall-mounted TV above a console does not collide.
 double ItemPenetration(const ItemGeom& a, const ItemGeom& b);
+
+// An allowed no_overlap pair (i, j) (a chair the file lets tuck under its
+// desk), tucked: the smaller footprint may go in at most `ratio` of its own
+// smaller side (ratio >= 1: any depth), and must stay clear (3-D) of the
+// items standing on the other (a chair pushed through the desk's monitors).
+// Each fault: the tucked item, what it goes too far into, and by how much
+// (metres; > 0 fails).
+struct TuckFault {
+  int tucked, other;
+  double excess;
+};
+std::vector<TuckFault> TuckFaults(int i, int j, double ratio, const CheckContext& ctx);
 // Edge distance between two shapes (points are 1-vertex shapes).
 double ShapeDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 

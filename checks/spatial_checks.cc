@@ -47,6 +47,27 @@ CheckResult CheckInsideRoom(const Constraint& c, const CheckContext& ctx) {
   return r;
 }
 
+std::vector<TuckFault> TuckFaults(int i, int j, double ratio, const CheckContext& ctx) {
+  std::vector<TuckFault> out;
+  const ItemGeom &a = ctx.layout.items[i], &b = ctx.layout.items[j];
+  double pen = ItemPenetration(a, b);
+  if (pen <= kContactTolerance) return out;
+  // The tucked item is the smaller footprint (the chair, not the desk).
+  bool a_tucked = a.box.Area() <= b.box.Area();
+  int tucked = a_tucked ? i : j, partner = a_tucked ? j : i;
+  const ItemGeom& t = ctx.layout.items[tucked];
+  if (ratio < 1.0) out.push_back({tucked, partner, pen - ratio * 2.0 * std::min(t.box.half_w, t.box.half_d)});
+  // What stands on the partner (monitors on the desk) is above the tucked
+  // item's seat only if its box says so: a 3-D overlap with it is a collision.
+  const std::string& pname = ctx.scene.furniture[partner].name;
+  for (size_t k = 0; k < ctx.scene.furniture.size(); ++k) {
+    const Item& it = ctx.scene.furniture[k];
+    if (int(k) == tucked || it.placement.kind != PlacementKind::kOn || it.placement.parent != pname) continue;
+    out.push_back({tucked, int(k), ItemPenetration(t, ctx.layout.items[k])});
+  }
+  return out;
+}
+
 CheckResult CheckNoOverlap(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   auto items = TargetItems(c, "targets", ctx);
@@ -63,7 +84,19 @@ CheckResult CheckNoOverlap(const Constraint& c, const CheckContext& ctx) {
       bool allowed = false;
       for (const auto& [p, q] : c.allow_pairs)
         allowed = allowed || (p == ia.name && q == ib.name) || (p == ib.name && q == ia.name);
-      if (allowed) continue;
+      if (allowed) {
+        for (const TuckFault& f : TuckFaults(i, j, c.Num("tuck_depth_ratio"), ctx)) {
+          double d = f.excess + margin;
+          if (d > kContactTolerance) {
+            AddOffender(&r, ctx.scene.furniture[f.tucked].name);
+            AddOffender(&r, ctx.scene.furniture[f.other].name);
+            pairs.push_back({{"a", ctx.scene.furniture[f.tucked].name}, {"b", ctx.scene.furniture[f.other].name},
+                             {"depth_m", d}, {"tuck", f.other == i || f.other == j ? "too deep" : "into what stands on the partner"}});
+          }
+          worst = std::max(worst, d);
+        }
+        continue;
+      }
       double d = ItemPenetration(a, b) + margin;
       if (d > kContactTolerance) {
         AddOffender(&r, ia.name);

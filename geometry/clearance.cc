@@ -190,6 +190,10 @@ double ClearanceSolver::Clearance(const Vec2& p, int* nearest) const {
   }
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < sites_.size(); ++i) {
+    // The bounding circle bounds the distance from below: a site it puts
+    // beyond the nearest so far cannot be nearer (the margin keeps rounding
+    // from skipping a tie).
+    if ((p - sites_[i].center).norm() - sites_[i].radius > best + 1e-9) continue;
     double d = SiteDistance(p, sites_[i]);
     if (d < best) {
       best = d;

@@ -129,10 +129,36 @@ struct Builder {
         bool allowed = false;
         for (const auto& [p, q] : con->allow_pairs)
           allowed = allowed || (p == ia.name && q == ib.name) || (p == ib.name && q == ia.name);
-        if (allowed) continue;
         if ((Center(i) - Center(j)).norm() > Radius(Shape(i)) + Radius(Shape(j)) + 0.4) continue;  // broad phase
+        if (allowed) {
+          Tuck(i, j);
+          continue;
+        }
         Add(BoxPairOverlapCost::Create(Shape(i), Shape(j), opt.hard_margin + con->Num("margin_m")), {Slot(i), Slot(j)});
       }
+  }
+
+  // An allowed pair (TuckFaults in checks/checks.h): the smaller footprint
+  // may go in to the cap (the same penetration cost, its margin lowered by
+  // the cap) and not into what stands on the other.
+  void Tuck(int i, int j) {
+    const ItemGeom &a = layout->items[i], &b = layout->items[j];
+    bool a_tucked = a.box.Area() <= b.box.Area();
+    int tucked = a_tucked ? i : j, partner = a_tucked ? j : i;
+    const ItemGeom& t = layout->items[tucked];
+    double margin = opt.hard_margin + con->Num("margin_m");
+    double ratio = con->Num("tuck_depth_ratio");
+    if (ratio < 1.0)
+      Add(BoxPairOverlapCost::Create(Shape(tucked), Shape(partner), margin - ratio * 2.0 * std::min(t.box.half_w, t.box.half_d)),
+          {Slot(tucked), Slot(partner)});
+    for (size_t k = 0; k < scene.furniture.size(); ++k) {
+      const Item& it = scene.furniture[k];
+      if (int(k) == tucked || it.placement.kind != PlacementKind::kOn || it.placement.parent != scene.furniture[partner].name)
+        continue;
+      const ItemGeom& g = layout->items[k];
+      if (std::min(t.top, g.top) - std::max(t.bottom, g.bottom) <= 1e-4) continue;
+      Add(BoxPairOverlapCost::Create(Shape(tucked), Shape(int(k)), margin), {Slot(tucked), Slot(int(k))});
+    }
   }
 
   // The wall item i stands against: the one nearest its back (or either end).
@@ -268,7 +294,12 @@ struct Builder {
   void PathTerms(const PathEnd& s, const PathEnd& t, double w) {
     // The exact planner's path at the required width; while there is none,
     // the widest passage there is (or the straight line between the ends),
-    // and items are pushed off it.
+    // and items are pushed off it. Its terms hold movable items only: with
+    // none (a local candidate solve far from this path) it is not planned.
+    std::vector<int> movers;
+    for (int i : Obstacles())
+      if (Movable(Slot(i))) movers.push_back(i);
+    if (movers.empty()) return;
     const ClearanceSolver& cs = ctx->Clearance();
     std::vector<Vec2> path;
     if (cs.Connected(s, t, w)) {
@@ -312,7 +343,7 @@ struct Builder {
       if (f(u) > f(0.0)) pts[k] += u * n;
     }
     for (const auto& q : pts)
-      for (int i : Obstacles())
+      for (int i : movers)
         // Weighted by the waypoint spacing, so a path's pull is an integral
         // along it and does not grow with the number of waypoints.
         if (Near(q, 0.5 * w, i)) Add(PointClearanceCost::Create(Shape(i), q, 0.5 * w + 0.005), {Slot(i)}, 0.2);

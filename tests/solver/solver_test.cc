@@ -9,10 +9,13 @@
 #include <map>
 #include <random>
 
+#include "checks/checks.h"
 #include "checks/evaluate.h"
+#include "checks/layout.h"
 #include "dsl/constraints_io.h"
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
+#include "geometry/sat.h"
 #include "solver/group_moves.h"
 #include "solver/layout_solver.h"
 #include "solver/lexicographic.h"
@@ -290,6 +293,34 @@ TEST(Solver, HygieneUntucksAChairNothingNeedsUnderTheDesk) {
       << HygieneResult(r.hygiene_after, "hygiene-no-overlap").detail;
   EXPECT_GT(r.hygiene_accepted, 0);
   EXPECT_EQ(r.after.numeric_passed(), r.after.numeric_total());
+}
+
+TEST(Solver, AChairPushedThroughItsDesksMonitorsEndsInAShallowTuck) {
+  // The draft has the chair wholly under the desk, through the monitor on
+  // it; the file allows the tuck (checks/checks.h TuckFaults: at most half
+  // the chair's depth, clear of the monitor).
+  Json cons = Json::array({{{"id", "in"}, {"criterion", "S1"}, {"kind", "inside_room"}},
+                           {{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"},
+                            {"allow", Json::array({Json::array({"desk", "chair"})})}}});
+  Case base = MakeCase(4.0, 3.5, {{"desk", 0.0, -1.4, 1.4, 0.7, 180}, {"chair", 0.0, -1.45, 0.6, 0.6, 0}}, cons);
+  Json scene = SceneToJson(base.scene);
+  scene["furniture"].push_back({{"name", "monitor"}, {"placement", "on:desk"}, {"location", {0.0, 1.0, -1.55}},
+                                {"dimensions", {0.6, 0.4, 0.2}}, {"facing", 180}});
+  scene["furniture"][1]["dimensions"] = {0.6, 1.0, 0.6};  // an office chair's back rises above the desk top
+  Case c;
+  c.scene = SceneFromJson(scene, "test.scene.json");
+  c.room = BuildRoom(c.scene, "test.scene.json");
+  c.set = base.set;
+  BindToScene(c.set, c.scene);
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(HygieneResult(before, "overlap").fail()) << "the draft's tuck is too deep";
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass()) << HygieneResult(r.after, "overlap").detail;
+  ModeLayout layout = BuildModeLayout(r.scene, c.set.modes.front());
+  EXPECT_LE(BoxBoxPenetration(layout.items[0].box, layout.items[1].box), 0.3 + 1e-4) << "desk and chair";
+  EXPECT_LE(ItemPenetration(layout.items[1], layout.items[2]), 1e-4) << "chair and monitor";
 }
 
 TEST(Solver, HygieneOpensTheWayToACutOffCabinetWithoutCostingAPass) {
