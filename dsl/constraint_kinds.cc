@@ -86,7 +86,7 @@ const std::vector<KindSpec>& ConstraintKinds() {
   static const std::vector<KindSpec> k = {
       {"inside_room", K::kNumeric, {"S1"}, {Sel("targets", false, "all"), Num("margin_m", 0)},
        "footprints inside the floor polygon"},
-      {"no_overlap", K::kNumeric, {"S1"}, {Sel("targets", false, "all"), Pairs("allow"), Num("margin_m", 0), Num("tuck_depth_ratio", 0.5)},
+      {"no_overlap", K::kNumeric, {"S1"}, {Sel("targets", false, "all"), Pairs("allow"), Num("margin_m", 0), Num("tuck_depth_ratio", 1)},
        "footprints pairwise disjoint (rugs and on: items exempt); an allowed pair's tuck at most tuck_depth_ratio deep, "
        "clear of what stands on the partner"},
       {"supported", K::kNumeric, {"S2"}, {Sel("targets", false, "all"), Num("tolerance_m", 0.02)},

@@ -27,6 +27,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// F2S_DEBUG_SOLVE's line for a candidate: failures per tier, then every
+// failing T1 check with its detail and offenders.
+std::string FailureSummary(const TierScore& sc, const Evaluation& e) {
+  std::string f;
+  for (int t = 1; t <= 6; ++t) f += " " + std::to_string(sc.failures[t]);
+  for (const auto& r : e.results)
+    if (r.tier == 1 && r.fail()) {
+      f += " [" + r.id + " " + r.detail;
+      for (const auto& o : r.offenders) f += " " + o;
+      f += "]";
+    }
+  return f;
+}
+
 // run(0..n-1) on up to `threads` threads, candidate k always on worker
 // k % threads; each writes only its own slot, so results never depend on
 // the thread count.
@@ -518,17 +532,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     TierScore pick_score = best_score;
     for (size_t k = 0; k < moves.size(); ++k) {
       TierScore sc = TierScore::Of(evals[k]);
-      if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
-        std::string f;
-        for (int t = 1; t <= 6; ++t) f += " " + std::to_string(sc.failures[t]);
-        for (const auto& r : evals[k].results)
-          if (r.tier == 1 && r.fail()) {
-            f += " [" + r.id + " " + r.detail;
-            for (const auto& o : r.offenders) f += " " + o;
-            f += "]";
-          }
-        log("  candidate " + moves[k].description + ": failures per tier" + f);
-      }
+      if (opt.verbose && getenv("F2S_DEBUG_SOLVE"))
+        log("  candidate " + moves[k].description + ": failures per tier" + FailureSummary(sc, evals[k]));
       if (sc.BetterThan(pick_score)) { pick = int(k); pick_score = sc; }
     }
     result.search_trials += int(moves.size());
@@ -579,8 +584,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if (input_score.BetterThan(cand)) return false;
     for (int t = 1; t <= rank; ++t)
       if (cand.failures[t] != cur.failures[t]) return cand.failures[t] < cur.failures[t];
-    if (cand_hyg.BetterThan(cur_hyg, kHygieneTiers)) return true;
-    if (cur_hyg.BetterThan(cand_hyg, kHygieneTiers)) return false;
+    if (cand_hyg.CountsBetterThan(cur_hyg, kHygieneTiers)) return true;
+    if (cur_hyg.CountsBetterThan(cand_hyg, kHygieneTiers)) return false;
     return cand.BetterThan(cur);
   };
   round_s = first_round_s;
@@ -640,21 +645,26 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene, 1.0, free_items);
         s.SolveWith(&t, 1, 1, 60, &local, &trace, nullptr, 1.0, free_items);
         evals[k] = Evaluate(t, room, set, eo);
+        // A local polish can jam a freed item against a held one (a bed 1 mm
+        // into a nightstand outside the radius): polish once more with
+        // every item free before the candidate is judged.
+        if (free_items && evals[k].tiers[1].failed > 0) {
+          s.SolveWith(&t, 1, 1, 60, &local, &trace);
+          evals[k] = Evaluate(t, room, set, eo);
+        }
       }
       hyg[k] = hygiene_eval(t);
       trials[k] = std::move(t);
     };
     RunCandidates(moves.size(), opt.threads, run);
     int pick = -1;
-    TierScore pick_hyg = TierScore::Of(best_hyg), pick_score = best_score;
+    TierScore pick_hyg = TierScore::HygieneOf(best_hyg), pick_score = best_score;
     for (size_t k = 0; k < moves.size(); ++k) {
-      TierScore h = TierScore::Of(hyg[k]), u = TierScore::Of(evals[k]);
+      TierScore h = TierScore::HygieneOf(hyg[k]), u = TierScore::Of(evals[k]);
       if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
-        std::string f;
-        for (int t = 1; t <= 6; ++t) f += " " + std::to_string(u.failures[t]);
         std::string g;
         for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(h.failures[t]);
-        log("  hygiene candidate " + moves[k].description + ": hygiene fails" + g + ", tiers" + f);
+        log("  hygiene candidate " + moves[k].description + ": hygiene fails" + g + ", tiers" + FailureSummary(u, evals[k]));
       }
       if (hygiene_better(u, h, pick_score, pick_hyg)) {
         pick = int(k);

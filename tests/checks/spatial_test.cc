@@ -134,7 +134,7 @@ TEST(NoOverlap, AllowedPairsRugsOnItemsAndHeightsAreExempt) {
 
 TEST(NoOverlap, AnAllowedTuckHasADepthAndStaysClearOfWhatStandsOnThePartner) {
   // The desk spans z -1.9 .. -1.3; the chair (0.5 deep) at z -1.45 goes in
-  // 0.4, past half its depth (0.25) by 0.15. The monitor on the desk spans
+  // 0.4: past half its depth (0.25) by 0.15. The monitor on the desk spans
   // z -1.775 .. -1.625 at heights 0.75 .. 1.15; the chair (to 0.9) reaches
   // z -1.7: 0.075 into it.
   Json desk = Floor("desk", 0, -1.6, 1.2, 0.6, 0.75);
@@ -142,7 +142,9 @@ TEST(NoOverlap, AnAllowedTuckHasADepthAndStaysClearOfWhatStandsOnThePartner) {
   Json monitor = Placed("on:desk", "monitor", 0, 0.95, -1.7, 0.5, 0.4, 0.15);
   Json allow = Json::array({Json::array({"office_chair", "desk"})});
   Json deep = SceneJson(Room4(), Json::array({desk, chair}));
-  CheckResult r = CheckOne(deep, C("no_overlap", "S1", {{"allow", allow}}));
+  // By default any depth (the brief's allow); at half the chair's depth, too deep.
+  EXPECT_TRUE(CheckOne(deep, C("no_overlap", "S1", {{"allow", allow}})).pass());
+  CheckResult r = CheckOne(deep, C("no_overlap", "S1", {{"allow", allow}, {"tuck_depth_ratio", 0.5}}));
   EXPECT_TRUE(r.fail());
   EXPECT_NEAR(r.measured, 0.15, 1e-9);
   EXPECT_THAT(r.offenders, UnorderedElementsAre("desk", "office_chair"));
@@ -151,14 +153,14 @@ TEST(NoOverlap, AnAllowedTuckHasADepthAndStaysClearOfWhatStandsOnThePartner) {
   EXPECT_TRUE(CheckOne(deep, C("no_overlap", "S1", {{"allow", allow}, {"tuck_depth_ratio", 0.8}})).pass());
 
   Json with_monitor = SceneJson(Room4(), Json::array({desk, chair, monitor}));
-  CheckResult m = CheckOne(with_monitor, C("no_overlap", "S1", {{"allow", allow}, {"tuck_depth_ratio", 1.0}}));
+  CheckResult m = CheckOne(with_monitor, C("no_overlap", "S1", {{"allow", allow}}));
   EXPECT_TRUE(m.fail());
   EXPECT_NEAR(m.measured, 0.075, 1e-9);
   EXPECT_THAT(m.offenders, UnorderedElementsAre("monitor", "office_chair"));
   EXPECT_EQ(m.data["pairs"][0]["tuck"], "into what stands on the partner");
   // Pulled back to a 0.15 tuck it clears both.
   Json shallow = SceneJson(Room4(), Json::array({desk, Floor("office_chair", 0, -1.2, 0.5, 0.5, 0.9), monitor}));
-  EXPECT_TRUE(CheckOne(shallow, C("no_overlap", "S1", {{"allow", allow}})).pass());
+  EXPECT_TRUE(CheckOne(shallow, C("no_overlap", "S1", {{"allow", allow}, {"tuck_depth_ratio", 0.5}})).pass());
 }
 
 // ------------------------------------------------------------------ supported

@@ -297,11 +297,11 @@ TEST(Solver, HygieneUntucksAChairNothingNeedsUnderTheDesk) {
 
 TEST(Solver, AChairPushedThroughItsDesksMonitorsEndsInAShallowTuck) {
   // The draft has the chair wholly under the desk, through the monitor on
-  // it; the file allows the tuck (checks/checks.h TuckFaults: at most half
-  // the chair's depth, clear of the monitor).
+  // it; the file allows a tuck of half the chair's depth (checks/checks.h
+  // TuckFaults; clear of the monitor whatever the depth).
   Json cons = Json::array({{{"id", "in"}, {"criterion", "S1"}, {"kind", "inside_room"}},
                            {{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"},
-                            {"allow", Json::array({Json::array({"desk", "chair"})})}}});
+                            {"allow", Json::array({Json::array({"desk", "chair"})})}, {"tuck_depth_ratio", 0.5}}});
   Case base = MakeCase(4.0, 3.5, {{"desk", 0.0, -1.4, 1.4, 0.7, 180}, {"chair", 0.0, -1.45, 0.6, 0.6, 0}}, cons);
   Json scene = SceneToJson(base.scene);
   scene["furniture"].push_back({{"name", "monitor"}, {"placement", "on:desk"}, {"location", {0.0, 1.0, -1.55}},
