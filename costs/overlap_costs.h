@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "costs/box_shape.h"
+#include "costs/inactive_hinge.h"
 #include "geometry/sat.h"
 
 namespace f2s {
@@ -24,6 +25,15 @@ class BoxPairOverlapCost {
   BoxPairOverlapCost(BoxShape a, BoxShape b, double margin) : a_(a), b_(b), margin_(margin) {}
   template <typename T>
   bool operator()(const T* pa, const T* pb, T* r) const {
+    if constexpr (kIsJet<T>) {
+      double qa[3], qb[3];
+      ScalarPose(pa, qa);
+      ScalarPose(pb, qb);
+      if (BoxBoxPenetration(MakeBox(qa, a_), MakeBox(qb, b_), kSatSmoothing) + margin_ < kInactiveBelow) {
+        r[0] = T(0);
+        return true;
+      }
+    }
     T d = BoxBoxPenetration(MakeBox(pa, a_), MakeBox(pb, b_), kSatSmoothing) + T(margin_);
     r[0] = Hinge(d);
     return true;
@@ -43,6 +53,14 @@ class BoxPolygonOverlapCost {
       : a_(a), polygon_(std::move(polygon)), margin_(margin) {}
   template <typename T>
   bool operator()(const T* pa, T* r) const {
+    if constexpr (kIsJet<T>) {
+      double qa[3];
+      ScalarPose(pa, qa);
+      if (ConvexPenetration(BoxPolygon(MakeBox(qa, a_)), polygon_) + margin_ < kInactiveBelow) {
+        r[0] = T(0);
+        return true;
+      }
+    }
     std::vector<Vec2T<T>> fixed;
     for (const auto& p : polygon_) fixed.emplace_back(T(p.x()), T(p.y()));
     T d = ConvexPenetration(BoxPolygon(MakeBox(pa, a_)), fixed) + T(margin_);
@@ -66,6 +84,16 @@ class SideBoxOverlapCost {
       : a_(a), side_(side), depth_(depth), width_(width), b_(b), margin_(margin) {}
   template <typename T>
   bool operator()(const T* pa, const T* pb, T* r) const {
+    if constexpr (kIsJet<T>) {
+      double qa[3], qb[3];
+      ScalarPose(pa, qa);
+      ScalarPose(pb, qb);
+      Box2<double> z = SideBox(MakeBox(qa, a_), side_, depth_, width_);
+      if (BoxBoxPenetration(z, MakeBox(qb, b_), kSatSmoothing) + margin_ < kInactiveBelow) {
+        r[0] = T(0);
+        return true;
+      }
+    }
     Box2<T> zone = SideBox(MakeBox(pa, a_), side_, T(depth_), T(width_));
     T d = BoxBoxPenetration(zone, MakeBox(pb, b_), kSatSmoothing) + T(margin_);
     r[0] = Hinge(d);

@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "costs/box_shape.h"
+#include "costs/inactive_hinge.h"
 #include "geometry/distance.h"
 #include "geometry/sat.h"
 #include "costs/overlap_costs.h"
@@ -192,6 +193,14 @@ class PointClearanceCost {
   PointClearanceCost(BoxShape a, Vec2 q, double radius) : a_(a), q_(q), radius_(radius) {}
   template <typename T>
   bool operator()(const T* pa, T* r) const {
+    if constexpr (kIsJet<T>) {
+      double qa[3];
+      ScalarPose(pa, qa);
+      if (radius_ - PointBoxSignedDistance(q_, MakeBox(qa, a_)) < kInactiveBelow) {
+        r[0] = T(0);
+        return true;
+      }
+    }
     T sd = PointBoxSignedDistance(Vec2T<T>(T(q_.x()), T(q_.y())), MakeBox(pa, a_));
     r[0] = Hinge(T(radius_) - sd);
     return true;
