@@ -53,17 +53,23 @@ class BoxPolygonOverlapCost {
       : a_(a), polygon_(std::move(polygon)), margin_(margin) {}
   template <typename T>
   bool operator()(const T* pa, T* r) const {
+    // Scratch polygons reused across evaluations (one set per thread and
+    // scalar type): no allocation in the solver's inner loop.
     if constexpr (kIsJet<T>) {
       double qa[3];
       ScalarPose(pa, qa);
-      if (ConvexPenetration(BoxPolygon(MakeBox(qa, a_)), polygon_) + margin_ < kInactiveBelow) {
+      thread_local std::vector<Vec2> box_d;
+      AssignCorners(MakeBox(qa, a_), &box_d);
+      if (ConvexPenetration(box_d, polygon_) + margin_ < kInactiveBelow) {
         r[0] = T(0);
         return true;
       }
     }
-    std::vector<Vec2T<T>> fixed;
+    thread_local std::vector<Vec2T<T>> box, fixed;
+    AssignCorners(MakeBox(pa, a_), &box);
+    fixed.clear();
     for (const auto& p : polygon_) fixed.emplace_back(T(p.x()), T(p.y()));
-    T d = ConvexPenetration(BoxPolygon(MakeBox(pa, a_)), fixed) + T(margin_);
+    T d = ConvexPenetration(box, fixed) + T(margin_);
     r[0] = Hinge(d);
     return true;
   }

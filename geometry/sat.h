@@ -91,4 +91,11 @@ std::vector<Vec2T<T>> BoxPolygon(const Box2<T>& b) {
   return {c[0], c[1], c[2], c[3]};
 }
 
+// The same corners into an existing vector (keeps its capacity).
+template <typename T>
+void AssignCorners(const Box2<T>& b, std::vector<Vec2T<T>>* out) {
+  auto c = b.Corners();
+  out->assign(c.begin(), c.end());
+}
+
 }  // namespace f2s

@@ -295,7 +295,7 @@ struct Builder {
     // The exact planner's path at the required width; while there is none,
     // the widest passage there is (or the straight line between the ends),
     // and items are pushed off it. Its terms hold movable items only: with
-    // none (a local candidate solve far from this path) it is not planned.
+    // none (every obstacle of the mode held) it is not planned.
     std::vector<int> movers;
     for (int i : Obstacles())
       if (Movable(Slot(i))) movers.push_back(i);
