@@ -520,6 +520,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         for (int outer = 0; outer < 2; ++outer)
           s.SolveWith(&u, 1, outer, 100, &local, &trace, nullptr, 1.0, free_items);
         Evaluation ue = Evaluate(u, room, set, eo);
+        // Still jammed against a held item: once more with every item free
+        // (as the hygiene stage's solved candidates).
+        if (free_items && ue.tiers[1].failed > 0 && !s.OutOfTime()) {
+          s.SolveWith(&u, 1, 1, 60, &local, &trace);
+          ue = Evaluate(u, room, set, eo);
+        }
         if (TierScore::Of(ue).BetterThan(TierScore::Of(evals[k]))) {
           t = std::move(u);
           evals[k] = std::move(ue);
