@@ -17,8 +17,11 @@ struct Box2 {
   // may come out either way round, so callers needing a winding use
   // ConvexPolygon, which normalizes.
   std::array<Vec2T<T>, 4> Corners() const {
-    return {pose.ToWorld(half_w, -half_d), pose.ToWorld(half_w, half_d),
-            pose.ToWorld(-half_w, half_d), pose.ToWorld(-half_w, -half_d)};
+    // Pose2::ToWorld's formula with one sine and cosine for all four.
+    using std::cos; using std::sin;
+    const T c = cos(pose.phi), s = sin(pose.phi);
+    auto at = [&](const T& u, const T& v) { return Vec2T<T>(pose.x + u * c + v * s, pose.z - u * s + v * c); };
+    return {at(half_w, -half_d), at(half_w, half_d), at(-half_w, half_d), at(-half_w, -half_d)};
   }
   T Area() const { return T(4) * half_w * half_d; }
 };

@@ -16,25 +16,32 @@
 
 namespace f2s {
 
+// The half extent along n of a box with half sizes hw, hd and unit axes
+// ax (right), az (front).
+template <typename T>
+T RadiusAlongAxes(const T& hw, const T& hd, const Vec2T<T>& ax, const Vec2T<T>& az, const Vec2T<T>& n, double eps) {
+  if (eps > 0) return hw * SmoothAbs(T(ax.dot(n)), eps) + hd * SmoothAbs(T(az.dot(n)), eps);
+  using std::abs;
+  return hw * abs(ax.dot(n)) + hd * abs(az.dot(n));
+}
+
 template <typename T>
 T BoxRadiusAlong(const Box2<T>& b, const Vec2T<T>& n, double eps) {
-  Vec2T<T> ax = b.pose.right(), az = b.pose.front();
-  if (eps > 0)
-    return b.half_w * SmoothAbs(T(ax.dot(n)), eps) + b.half_d * SmoothAbs(T(az.dot(n)), eps);
-  using std::abs;
-  return b.half_w * abs(ax.dot(n)) + b.half_d * abs(az.dot(n));
+  return RadiusAlongAxes(b.half_w, b.half_d, b.pose.right(), b.pose.front(), n, eps);
 }
 
 template <typename T>
 T BoxBoxPenetration(const Box2<T>& a, const Box2<T>& b, double eps = 0.0) {
   using std::abs;
+  // Each box's axes once (a sine and a cosine each), not per tested axis.
   const Vec2T<T> axes[4] = {a.pose.right(), a.pose.front(), b.pose.right(), b.pose.front()};
   Vec2T<T> d = b.pose.center() - a.pose.center();
   T best = T(0);
   for (int i = 0; i < 4; ++i) {
     T proj = d.dot(axes[i]);
     T dist = eps > 0 ? SmoothAbs(proj, eps) : T(abs(proj));
-    T overlap = BoxRadiusAlong(a, axes[i], eps) + BoxRadiusAlong(b, axes[i], eps) - dist;
+    T overlap = RadiusAlongAxes(a.half_w, a.half_d, axes[0], axes[1], axes[i], eps) +
+                RadiusAlongAxes(b.half_w, b.half_d, axes[2], axes[3], axes[i], eps) - dist;
     if (i == 0 || overlap < best) best = overlap;
   }
   return best;
