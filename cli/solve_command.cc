@@ -73,7 +73,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     std::string scene, constraints, out, report, trace, html;
     unsigned seed = 1;
     int threads = DefaultSolverThreads();
-    int hygiene_rank = 6;
+    int hygiene_rank = 1;
     double time_limit = 30;
     bool quiet = false;
     bool no_implicit = false;
@@ -91,8 +91,9 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--threads", o->threads, "worker threads (default: the machine's cores, at most 4; the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--time-limit", o->time_limit, "seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--hygiene-rank", o->hygiene_rank,
-                  "rank overlap-free and reachable layouts (docs/solver.md \"Hygiene\") below the file's tiers 1..N "
-                  "and above the rest; 6 (default): never at the cost of a pass, 0: above every tier")
+                  "rank reachable layouts free of overlaps the file does not allow (docs/solver.md \"Hygiene\") "
+                  "below the file's tiers 1..N and above the rest; 1 (default): right after the hard tier, "
+                  "6: never at the cost of a pass, 0: above every tier")
       ->check(CLI::Range(0, 6));
   cmd->add_option("--search-rounds", o->search_rounds,
                   "search (and hygiene) rounds without an accepted move before the stage stops")

@@ -558,11 +558,10 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   log("search: " + std::to_string(result.search_accepted) + " of " + std::to_string(result.search_trials) +
       " candidates accepted, at " + std::to_string(Seconds(s.start)).substr(0, 5) + " s");
 
-  // solver/hygiene: below the file's tiers 1..hygiene_rank (by default all
-  // of them). Overlaps the file allows, items cut off from the entry: moves
-  // aimed at them, kept only when those tiers keep their pass counts (and
-  // the input stays beaten).
-  const ConstraintSet hygiene = HygieneConstraints(room);
+  // solver/hygiene: items cut off from the entry, tucks, a door's approach
+  // taken: moves aimed at them, kept by the order below (and only while the
+  // input stays beaten).
+  const ConstraintSet hygiene = HygieneConstraints(room, set);
   auto hygiene_eval = [&](const Scene& sc) {
     EvaluateOptions eo;
     eo.want_paths = false;
@@ -582,115 +581,137 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   double first_round_s = (2 * batch + 1) * (check_cost + Seconds(hygiene_start));
   result.hygiene_before = best_hyg;
   const TierScore input_score = TierScore::Of(result.before);
-  // Hygiene ranks below the file's tiers 1..rank (pass counts) and above
-  // the rest; rank 6 (the default) keeps every pass of the file.
+  // The circulation goals (overlaps, items cut off, tucks) rank below the
+  // file's tiers 1..rank (pass counts) and above the rest (rank 1, the
+  // default: right after the hard tier); the other goals below every tier
+  // of the file. Two phases when the circulation goals outrank some of the
+  // file's tiers: first below every tier, then at the rank. What is free
+  // is taken first: a stage that may trade a pass keeps the first trade it
+  // finds, where a later round might have reached the same item at no cost.
   const int rank = std::clamp(opt.hygiene_rank, 0, 6);
+  std::vector<int> phase_ranks = {6};
+  if (rank < 6) phase_ranks.push_back(rank);
+  int phase_rank = 6;
   auto hygiene_better = [&](const TierScore& cand, const TierScore& cand_hyg, const TierScore& cur,
                             const TierScore& cur_hyg) {
-    if (input_score.BetterThan(cand)) return false;
-    for (int t = 1; t <= rank; ++t)
-      if (cand.failures[t] != cur.failures[t]) return cand.failures[t] < cur.failures[t];
-    if (cand_hyg.CountsBetterThan(cur_hyg, kHygieneTiers)) return true;
-    if (cur_hyg.CountsBetterThan(cand_hyg, kHygieneTiers)) return false;
-    return cand.BetterThan(cur);
+    return !input_score.BetterThan(cand) &&
+           HygieneOrderBetter(cand, cand_hyg, cur, cur_hyg, phase_rank, kHygieneCirculationTiers, kHygieneTiers);
   };
   round_s = first_round_s;
-  for (int round = 0, idle = 0; hygiene_on && idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
-                                Seconds(s.start) + round_s < hygiene_deadline;
-       ++round) {
-    auto round_start = Clock::now();
-    auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
-    // Moves for the file's failures too, under the same order: what a
-    // hygiene move cost a tier ranked below it may be won back.
-    for (auto& m : ProposeMoves(best, room, set, best_eval, &rng, std::max(1, batch / 2))) moves.push_back(std::move(m));
-    if (moves.empty()) break;
-    // Every move twice: as made (T1 polished only if it broke), and then
-    // solved with the file's terms and the hygiene terms — the solve can
-    // trade a pass the move alone keeps. The first round also tries the
-    // hygiene terms alone, with no move.
-    std::vector<Move> variants;
-    std::vector<bool> solve;
-    if (round == 0) {
-      variants.push_back(Move{"hygiene terms alone", best});
-      solve.push_back(true);
-    }
-    for (auto& m : moves) {
-      variants.push_back(Move{m.description + " (as moved)", m.scene});
-      solve.push_back(false);
-      variants.push_back(Move{m.description + " (solved)", std::move(m.scene)});
-      solve.push_back(true);
-    }
-    moves = std::move(variants);
-    std::vector<Scene> trials(moves.size());
-    std::vector<Evaluation> evals(moves.size()), hyg(moves.size());
-    auto run = [&](size_t k) {
-      if (s.OutOfTime()) {  // the incumbent, as in the search
-        trials[k] = best;
-        evals[k] = best_eval;
-        hyg[k] = best_hyg;
-        return;
+  const double window_start = Seconds(s.start);
+  for (size_t phase = 0; phase < phase_ranks.size(); ++phase) {
+    // With every circulation goal met, the second order accepts a subset of
+    // what the first did (it differs only on candidates that break one): the
+    // first phase has already stopped finding any.
+    const TierScore h = TierScore::HygieneOf(best_hyg);
+    if (phase > 0 && std::all_of(&h.failures[1], &h.failures[kHygieneCirculationTiers + 1], [](int n) { return n == 0; }))
+      break;
+    phase_rank = phase_ranks[phase];
+    // The first of two phases gets half of the stage's time.
+    const double phase_deadline = phase + 1 < phase_ranks.size()
+                                      ? window_start + 0.5 * (hygiene_deadline - window_start)
+                                      : hygiene_deadline;
+    for (int round = 0, idle = 0; hygiene_on && idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
+                                  Seconds(s.start) + round_s < phase_deadline;
+         ++round) {
+      auto round_start = Clock::now();
+      auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
+      // Moves for the file's failures too, under the same order: what a
+      // hygiene move cost a tier ranked below it may be won back.
+      for (auto& m : ProposeMoves(best, room, set, best_eval, &rng, std::max(1, batch / 2))) moves.push_back(std::move(m));
+      if (moves.empty()) break;
+      // Every move twice: as made (T1 polished only if it broke), and then
+      // solved with the file's terms and the hygiene terms — the solve can
+      // trade a pass the move alone keeps. The first round also tries the
+      // hygiene terms alone, with no move.
+      std::vector<Move> variants;
+      std::vector<bool> solve;
+      if (round == 0 && phase == 0) {
+        variants.push_back(Move{"hygiene terms alone", best});
+        solve.push_back(true);
       }
-      Scene t = moves[k].scene;
-      Solver::Multipliers local = s.rho;
-      std::vector<IterationRecord> trace;
-      EvaluateOptions eo;
-      eo.want_paths = false;
-      if (!solve[k]) {
-        ReattachChildren(&t, s.relatives);
-        evals[k] = Evaluate(t, room, set, eo);
-        if (evals[k].tiers[1].failed > 0) {
-          s.SolveWith(&t, 1, 1, 60, &local, &trace);
-          evals[k] = Evaluate(t, room, set, eo);
+      for (auto& m : moves) {
+        variants.push_back(Move{m.description + " (as moved)", m.scene});
+        solve.push_back(false);
+        variants.push_back(Move{m.description + " (solved)", std::move(m.scene)});
+        solve.push_back(true);
+      }
+      moves = std::move(variants);
+      std::vector<Scene> trials(moves.size());
+      std::vector<Evaluation> evals(moves.size()), hyg(moves.size());
+      auto run = [&](size_t k) {
+        if (s.OutOfTime()) {  // the incumbent, as in the search
+          trials[k] = best;
+          evals[k] = best_eval;
+          hyg[k] = best_hyg;
+          return;
         }
-      } else {
-        // Local like the search's candidates; the first round's "hygiene
-        // terms alone" moved nothing and frees every item.
-        std::vector<char> near = ItemsNearMove(best, t, opt.search_radius_m);
-        bool moved = std::find(near.begin(), near.end(), char(1)) != near.end();
-        const std::vector<char>* free_items = opt.search_radius_m >= 0 && moved ? &near : nullptr;
-        s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene, 1.0, free_items);
-        s.SolveWith(&t, 1, 1, 60, &local, &trace, nullptr, 1.0, free_items);
-        evals[k] = Evaluate(t, room, set, eo);
-        // A local polish can jam a freed item against a held one (a bed 1 mm
-        // into a nightstand outside the radius): polish once more with
-        // every item free before the candidate is judged.
-        if (free_items && evals[k].tiers[1].failed > 0) {
-          s.SolveWith(&t, 1, 1, 60, &local, &trace);
+        Scene t = moves[k].scene;
+        Solver::Multipliers local = s.rho;
+        std::vector<IterationRecord> trace;
+        EvaluateOptions eo;
+        eo.want_paths = false;
+        if (!solve[k]) {
+          ReattachChildren(&t, s.relatives);
           evals[k] = Evaluate(t, room, set, eo);
+          if (evals[k].tiers[1].failed > 0) {
+            s.SolveWith(&t, 1, 1, 60, &local, &trace);
+            evals[k] = Evaluate(t, room, set, eo);
+          }
+        } else {
+          // Local like the search's candidates; the first round's "hygiene
+          // terms alone" moved nothing and frees every item.
+          std::vector<char> near = ItemsNearMove(best, t, opt.search_radius_m);
+          bool moved = std::find(near.begin(), near.end(), char(1)) != near.end();
+          const std::vector<char>* free_items = opt.search_radius_m >= 0 && moved ? &near : nullptr;
+          s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene, 1.0, free_items);
+          s.SolveWith(&t, 1, 1, 60, &local, &trace, nullptr, 1.0, free_items);
+          evals[k] = Evaluate(t, room, set, eo);
+          // A local polish can jam a freed item against a held one (a bed 1 mm
+          // into a nightstand outside the radius): polish once more with
+          // every item free before the candidate is judged.
+          if (free_items && evals[k].tiers[1].failed > 0) {
+            s.SolveWith(&t, 1, 1, 60, &local, &trace);
+            evals[k] = Evaluate(t, room, set, eo);
+          }
+        }
+        hyg[k] = hygiene_eval(t);
+        trials[k] = std::move(t);
+      };
+      RunCandidates(moves.size(), opt.threads, run);
+      int pick = -1;
+      TierScore pick_hyg = TierScore::HygieneOf(best_hyg), pick_score = best_score;
+      for (size_t k = 0; k < moves.size(); ++k) {
+        TierScore h = TierScore::HygieneOf(hyg[k]), u = TierScore::Of(evals[k]);
+        if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
+          std::string g;
+          for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(h.failures[t]);
+          log("  hygiene candidate " + moves[k].description + ": hygiene fails" + g + ", tiers" + FailureSummary(u, evals[k]));
+        }
+        if (hygiene_better(u, h, pick_score, pick_hyg)) {
+          pick = int(k);
+          pick_hyg = h;
+          pick_score = u;
         }
       }
-      hyg[k] = hygiene_eval(t);
-      trials[k] = std::move(t);
-    };
-    RunCandidates(moves.size(), opt.threads, run);
-    int pick = -1;
-    TierScore pick_hyg = TierScore::HygieneOf(best_hyg), pick_score = best_score;
-    for (size_t k = 0; k < moves.size(); ++k) {
-      TierScore h = TierScore::HygieneOf(hyg[k]), u = TierScore::Of(evals[k]);
-      if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
+      result.search_trials += int(moves.size());
+      idle = pick >= 0 ? 0 : idle + 1;
+      if (pick >= 0) {
+        best = trials[pick];
+        best_eval = evals[pick];
+        best_score = TierScore::Of(best_eval);
+        best_hyg = hyg[pick];
+        result.hygiene_accepted++;
         std::string g;
-        for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(h.failures[t]);
-        log("  hygiene candidate " + moves[k].description + ": hygiene fails" + g + ", tiers" + FailureSummary(u, evals[k]));
+        for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(pick_hyg.failures[t]);
+        log("hygiene: " + moves[pick].description + " accepted; hygiene failures" + g);
       }
-      if (hygiene_better(u, h, pick_score, pick_hyg)) {
-        pick = int(k);
-        pick_hyg = h;
-        pick_score = u;
-      }
+      round_s = Seconds(round_start);
     }
-    result.search_trials += int(moves.size());
-    idle = pick >= 0 ? 0 : idle + 1;
-    if (pick >= 0) {
-      best = trials[pick];
-      best_eval = evals[pick];
-      best_score = TierScore::Of(best_eval);
-      best_hyg = hyg[pick];
-      result.hygiene_accepted++;
-      std::string g;
-      for (int t = 1; t <= kHygieneTiers; ++t) g += " " + std::to_string(pick_hyg.failures[t]);
-      log("hygiene: " + moves[pick].description + " accepted; hygiene failures" + g);
-    }
-    round_s = Seconds(round_start);
+    if (hygiene_on)
+      log("hygiene: " + std::string(phase_rank == 6 ? "below every tier" : "after tier " + std::to_string(phase_rank)) +
+          ": " + std::to_string(result.hygiene_accepted) + " moves accepted so far, at " +
+          std::to_string(Seconds(s.start)).substr(0, 5) + " s");
   }
 
   if (hygiene_on)

@@ -31,9 +31,10 @@ struct SolveOptions {
   // (negative: every item free). Keeps a move's solve from dragging the
   // whole room off what the tier stages settled.
   double search_radius_m = 1.0;
-  // solver/hygiene's place in the order: below the file's tiers 1..rank,
-  // above the rest (6: below every tier, never costing a pass).
-  int hygiene_rank = 6;
+  // solver/hygiene's circulation goals' place in the order: below the
+  // file's tiers 1..rank, above the rest (1: right after the hard tier, as
+  // the paper ranks circulation; 6: below every tier, never costing a pass).
+  int hygiene_rank = 1;
   // Items square to the room's walls keep their yaw in every Ceres solve:
   // only discrete moves (quarter turns, facing moves, square-up) turn them.
   bool hold_square_yaw = true;

@@ -38,14 +38,23 @@ struct TierScore {
     }
     return false;
   }
-  // The hygiene order: failure counts tier by tier first, violations only
-  // to break a tie of all of them (an overlap 1 cm deeper must not outrank
-  // five items made reachable: the metrics count pairs and items).
-  bool CountsBetterThan(const TierScore& o, int max_tier) const {
-    for (int t = 1; t <= max_tier; ++t)
-      if (failures[t] != o.failures[t]) return failures[t] < o.failures[t];
-    return BetterThan(o, max_tier);
-  }
 };
+
+// The hygiene stage's order (solver/hygiene.h) of two layouts, each scored
+// on the file (TierScore::Of) and on the hygiene goals (HygieneOf), count
+// by count: the file's tiers 1..rank, the hygiene tiers 1..circulation, the
+// file's other tiers, the remaining hygiene tiers up to hygiene_tiers; only
+// when every count ties, the hygiene violations, then the file's.
+inline bool HygieneOrderBetter(const TierScore& file_a, const TierScore& hyg_a, const TierScore& file_b,
+                               const TierScore& hyg_b, int rank, int circulation, int hygiene_tiers) {
+  struct Span { const TierScore *a, *b; int from, to; };
+  for (Span s : {Span{&file_a, &file_b, 1, rank}, Span{&hyg_a, &hyg_b, 1, circulation},
+                 Span{&file_a, &file_b, rank + 1, 6}, Span{&hyg_a, &hyg_b, circulation + 1, hygiene_tiers}})
+    for (int t = s.from; t <= s.to; ++t)
+      if (s.a->failures[t] != s.b->failures[t]) return s.a->failures[t] < s.b->failures[t];
+  if (hyg_a.BetterThan(hyg_b, hygiene_tiers)) return true;
+  if (hyg_b.BetterThan(hyg_a, hygiene_tiers)) return false;
+  return file_a.BetterThan(file_b);
+}
 
 }  // namespace f2s

@@ -17,6 +17,7 @@
 #include "dsl/scene_io.h"
 #include "geometry/sat.h"
 #include "solver/group_moves.h"
+#include "solver/hygiene.h"
 #include "solver/layout_solver.h"
 #include "solver/lexicographic.h"
 #include "solver/move_util.h"
@@ -278,6 +279,40 @@ CheckResult HygieneResult(const Evaluation& e, const std::string& id) {
   return CheckResult{};
 }
 
+TierScore Failing(std::initializer_list<std::pair<int, int>> tier_failures, double violation = 0) {
+  TierScore s;
+  for (auto [tier, n] : tier_failures) {
+    s.failures[tier] = n;
+    s.violation[tier] = violation;
+  }
+  return s;
+}
+
+TEST(Solver, TheHygieneOrderRanksCirculationAtItsRankAndTheRestBelowEveryTier) {
+  const int circulation = kHygieneCirculationTiers, tiers = kHygieneTiers;
+  // One more T2 failure for one item made reachable (hygiene tier 2).
+  TierScore file_a = Failing({{2, 1}}), hyg_a = Failing({});
+  TierScore file_b = Failing({}), hyg_b = Failing({{2, 1}});
+  EXPECT_TRUE(HygieneOrderBetter(file_a, hyg_a, file_b, hyg_b, 1, circulation, tiers));
+  EXPECT_FALSE(HygieneOrderBetter(file_b, hyg_b, file_a, hyg_a, 1, circulation, tiers));
+  EXPECT_FALSE(HygieneOrderBetter(file_a, hyg_a, file_b, hyg_b, 2, circulation, tiers));
+  EXPECT_FALSE(HygieneOrderBetter(file_a, hyg_a, file_b, hyg_b, 6, circulation, tiers));
+  EXPECT_TRUE(HygieneOrderBetter(file_b, hyg_b, file_a, hyg_a, 6, circulation, tiers));
+  // The file's T1 comes first whatever the rank.
+  EXPECT_FALSE(HygieneOrderBetter(Failing({{1, 1}}), hyg_a, file_b, hyg_b, 1, circulation, tiers));
+  // A goal after the circulation ones (hygiene tier 5, the wider reach)
+  // never outranks a pass of the file, even in T6...
+  TierScore widened = Failing({{6, 1}}), narrow = Failing({{5, 1}});
+  EXPECT_FALSE(HygieneOrderBetter(widened, Failing({}), Failing({}), narrow, 1, circulation, tiers));
+  // ...and decides when every count of the file ties.
+  EXPECT_TRUE(HygieneOrderBetter(Failing({}), Failing({}), Failing({}), narrow, 1, circulation, tiers));
+  // Violations only break a tie of all counts: the hygiene's before the file's.
+  EXPECT_TRUE(HygieneOrderBetter(Failing({{3, 1}}, 0.5), Failing({{2, 1}}, 0.1), Failing({{3, 1}}, 0.1),
+                                 Failing({{2, 1}}, 0.2), 1, circulation, tiers));
+  EXPECT_FALSE(HygieneOrderBetter(Failing({{3, 1}}, 0.1), Failing({{2, 1}}, 0.2), Failing({{3, 1}}, 0.5),
+                                  Failing({{2, 1}}, 0.1), 1, circulation, tiers));
+}
+
 TEST(Solver, HygieneUntucksAChairNothingNeedsUnderTheDesk) {
   // The file allows the chair under the desk; nothing else asks for it.
   Json cons = Json::array({{{"id", "in"}, {"criterion", "S1"}, {"kind", "inside_room"}},
@@ -288,9 +323,12 @@ TEST(Solver, HygieneUntucksAChairNothingNeedsUnderTheDesk) {
   opt.time_limit_s = 20;
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-no-overlap").fail());
-  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-no-overlap").pass())
-      << HygieneResult(r.hygiene_after, "hygiene-no-overlap").detail;
+  // The tuck the file allows passes the overlap goal; only the last goal
+  // (no overlap at all) counts it.
+  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-no-overlap").pass());
+  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-no-tuck").fail());
+  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-no-tuck").pass())
+      << HygieneResult(r.hygiene_after, "hygiene-no-tuck").detail;
   EXPECT_GT(r.hygiene_accepted, 0);
   EXPECT_EQ(r.after.numeric_passed(), r.after.numeric_total());
 }
@@ -334,6 +372,7 @@ TEST(Solver, HygieneOpensTheWayToACutOffCabinetWithoutCostingAPass) {
   ASSERT_EQ(before.numeric_passed(), before.numeric_total());
   SolveOptions opt;
   opt.time_limit_s = 20;
+  opt.hygiene_rank = 6;  // below every tier of the file
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_EQ(r.after.numeric_passed(), r.after.numeric_total());
   EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-reach-0.52").fail());
