@@ -607,9 +607,10 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if (phase > 0 && std::all_of(&h.failures[1], &h.failures[kHygieneCirculationTiers + 1], [](int n) { return n == 0; }))
       break;
     phase_rank = phase_ranks[phase];
-    // The first of two phases gets half of the stage's time.
+    // The first of two phases gets a third of the stage's time: at half, a
+    // crowded room's second phase ran out of time (docs/benchmarks.md).
     const double phase_deadline = phase + 1 < phase_ranks.size()
-                                      ? window_start + 0.5 * (hygiene_deadline - window_start)
+                                      ? window_start + (hygiene_deadline - window_start) / 3
                                       : hygiene_deadline;
     for (int round = 0, idle = 0; hygiene_on && idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
                                   Seconds(s.start) + round_s < phase_deadline;
