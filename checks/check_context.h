@@ -20,6 +20,7 @@ struct CheckContext {
   const Mode& mode;
   const ModeLayout& layout;
   bool want_paths = true;  // shortest paths for reports and surrogates; pass/fail never needs them
+  bool measure_passes = true;  // EvaluateOptions::measure_passes
   // zone_free witnesses found in this context, re-verified before reuse
   // (several constraints may test one zone). Per context, so results never
   // depend on what was evaluated before.

@@ -24,6 +24,12 @@ CheckResult CheckPathClearance(const Constraint& c, const CheckContext& ctx) {
     r.detail = "a path end resolves to nothing";
     return r;
   }
+  if (!ctx.measure_passes && ctx.Clearance().Connected(s, t, w)) {
+    FinishAtLeast(&r, w, w, 0.0);
+    r.data = {{"widest_passage_measured", false}};
+    r.detail = "a " + Fmt(w) + " m disc passes (widest passage not measured)";
+    return r;
+  }
   ClearanceReport rep = ctx.Clearance().Analyze(s, t, w, ctx.want_paths);
   // Door and item ends sit at the depth made for w (w/2 + 1 cm): no disc
   // wider than about w + 2 cm stands on them, so the widest passage measured

@@ -34,6 +34,7 @@ Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintS
     ModeLayout layout = BuildModeLayout(scene, mode);
     CheckContext ctx(scene, room, set, mode, layout);
     ctx.want_paths = options.want_paths;
+    ctx.measure_passes = options.measure_passes;
     for (const auto& c : set.constraints) {
       if (!c.InMode(mode.id)) continue;
       CheckFn fn = FindCheck(c.kind);

@@ -31,6 +31,10 @@ struct Evaluation {
 struct EvaluateOptions {
   std::string only_mode;  // empty: every mode
   bool want_paths = true; // compute the shortest path of each path constraint
+  // The widest passage of a passing path_clearance (false: a pass is only
+  // known to pass, one connectivity query instead of a bisection; what a
+  // solver's candidate needs, its violation being 0 either way).
+  bool measure_passes = true;
 };
 
 Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintSet& set,

@@ -259,6 +259,7 @@ struct Solver {
     auto t0 = Clock::now();
     EvaluateOptions eo;
     eo.want_paths = false;
+    eo.measure_passes = false;
     Evaluation e = Evaluate(s, room, set, eo);
     last_check_s = Seconds(t0);
     check_s += last_check_s;
@@ -512,6 +513,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       s.SolveWith(&t, 1, 2, 100, &local, &trace, nullptr, 1.0, free_items);
       EvaluateOptions eo;
       eo.want_paths = false;
+      eo.measure_passes = false;
       evals[k] = Evaluate(t, room, set, eo);
       // A candidate that breaks T1 loses to the incumbent whatever else it
       // gains: the move is tried once more as made, solved for T1 alone.
@@ -562,9 +564,11 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // taken: moves aimed at them, kept by the order below (and only while the
   // input stays beaten).
   const ConstraintSet hygiene = HygieneConstraints(room, set);
-  auto hygiene_eval = [&](const Scene& sc) {
+  // Candidates' passing paths unmeasured; the report's before and after measured.
+  auto hygiene_eval = [&](const Scene& sc, bool for_report = false) {
     EvaluateOptions eo;
     eo.want_paths = false;
+    eo.measure_passes = for_report;
     return Evaluate(sc, room, hygiene, eo);
   };
   double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
@@ -575,7 +579,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   double check_cost = s.last_check_s;
   const bool hygiene_on = !s.OutOfTime() && Seconds(s.start) + 2 * check_cost < hygiene_deadline;
   auto hygiene_start = Clock::now();
-  Evaluation best_hyg = hygiene_on ? hygiene_eval(best) : Evaluation{};
+  Evaluation best_hyg = hygiene_on ? hygiene_eval(best, true) : Evaluation{};
   // A first round checks every candidate twice over (the file and hygiene):
   // not begun when that alone would pass the deadline (large rooms).
   double first_round_s = (2 * batch + 1) * (check_cost + Seconds(hygiene_start));
@@ -652,6 +656,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         std::vector<IterationRecord> trace;
         EvaluateOptions eo;
         eo.want_paths = false;
+        eo.measure_passes = false;
         if (!solve[k]) {
           ReattachChildren(&t, s.relatives);
           evals[k] = Evaluate(t, room, set, eo);
@@ -738,7 +743,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   }
   // The goals after the stage (and the rounding); skipped with the stage,
   // or taken from its last accepted state when the time is already up.
-  if (hygiene_on) result.hygiene_after = s.OutOfTime() ? best_hyg : hygiene_eval(best);
+  if (hygiene_on) result.hygiene_after = s.OutOfTime() ? best_hyg : hygiene_eval(best, true);
   result.timed_out = s.OutOfTime();
   result.scene = best;
   result.after = Evaluate(best, room, set);  // with paths, for the report
