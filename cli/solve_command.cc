@@ -91,7 +91,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--threads", o->threads, "worker threads (default: the machine's cores, at most 4; the result does not depend on it)")->check(CLI::Range(1, 64));
   cmd->add_option("--time-limit", o->time_limit, "seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--hygiene-rank", o->hygiene_rank,
-                  "rank reachable layouts free of overlaps the file does not allow (docs/solver.md \"Hygiene\") "
+                  "rank layouts with every item reachable and no overlap, tucks included (docs/solver.md \"Hygiene\"), "
                   "below the file's tiers 1..N and above the rest; 1 (default): right after the hard tier, "
                   "6: never at the cost of a pass, 0: above every tier")
       ->check(CLI::Range(0, 6));
