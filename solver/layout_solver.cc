@@ -255,11 +255,12 @@ struct Solver {
 
   mutable double check_s = 0;
   mutable double last_check_s = 0;  // what the latest check took: the cost of one here
-  Evaluation Eval(const Scene& s) const {
+  // Passing paths measured only for the report (the input's "before").
+  Evaluation Eval(const Scene& s, bool for_report = false) const {
     auto t0 = Clock::now();
     EvaluateOptions eo;
     eo.want_paths = false;
-    eo.measure_passes = false;
+    eo.measure_passes = for_report;
     Evaluation e = Evaluate(s, room, set, eo);
     last_check_s = Seconds(t0);
     check_s += last_check_s;
@@ -328,7 +329,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   SolveResult result;
   Solver s{room, set, opt, Clock::now(), &result, SupportRelatives(input), {}};
   std::mt19937 rng(opt.seed);
-  result.before = s.Eval(input);
+  result.before = s.Eval(input, /*for_report=*/true);
   Scene best = input;
   Evaluation best_eval = result.before;
   TierScore best_score = TierScore::Of(best_eval);
