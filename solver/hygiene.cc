@@ -6,7 +6,7 @@ namespace f2s {
 
 ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& file) {
   Json constraints = Json::parse(R"([
-      {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap", "allow": [],
+      {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap",
        "rule": "no two footprints overlap beyond the tucks the file allows"},
       {"id": "hygiene-reach-0.52", "criterion": "E1", "tier": 2, "kind": "reachable", "min_width_m": 0.52,
        "rule": "every floor item's use side reachable from the entry at 0.52 m"},
@@ -17,10 +17,11 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
       {"id": "hygiene-reach-0.62", "criterion": "E1", "tier": 5, "kind": "reachable", "min_width_m": 0.62,
        "rule": "every floor item's use side reachable from the entry at 0.62 m"}
   ])");
+  Json allow = Json::array();
   for (const auto& c : file.constraints)
     if (c.kind == "no_overlap")
-      for (const auto& [a, b] : c.allow_pairs) constraints[0]["allow"].push_back({a, b});
-  if (constraints[0]["allow"].empty()) constraints[0].erase("allow");
+      for (const auto& [a, b] : c.allow_pairs) allow.push_back({a, b});
+  if (!allow.empty()) constraints[0]["allow"] = allow;
   // Every other door and open threshold reachable from the entry (the
   // main door, else the first), with the items.
   const Opening* entry = room.EntryDoor();

@@ -27,6 +27,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The solver's exact evaluations: no shortest paths, and passing paths'
+// widest passage measured only for a report (a candidate's score needs
+// neither).
+EvaluateOptions SolverEvaluation(bool for_report = false) {
+  EvaluateOptions eo;
+  eo.want_paths = false;
+  eo.measure_passes = for_report;
+  return eo;
+}
+
 // F2S_DEBUG_SOLVE's line for a candidate: failures per tier, then every
 // failing T1 check with its detail and offenders.
 std::string FailureSummary(const TierScore& sc, const Evaluation& e) {
@@ -258,10 +268,7 @@ struct Solver {
   // Passing paths measured only for the report (the input's "before").
   Evaluation Eval(const Scene& s, bool for_report = false) const {
     auto t0 = Clock::now();
-    EvaluateOptions eo;
-    eo.want_paths = false;
-    eo.measure_passes = for_report;
-    Evaluation e = Evaluate(s, room, set, eo);
+    Evaluation e = Evaluate(s, room, set, SolverEvaluation(for_report));
     last_check_s = Seconds(t0);
     check_s += last_check_s;
     return e;
@@ -512,9 +519,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       for (int outer = 0; outer < 2; ++outer)
         s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace, nullptr, 1.0, free_items);
       s.SolveWith(&t, 1, 2, 100, &local, &trace, nullptr, 1.0, free_items);
-      EvaluateOptions eo;
-      eo.want_paths = false;
-      eo.measure_passes = false;
+      const EvaluateOptions eo = SolverEvaluation();
       evals[k] = Evaluate(t, room, set, eo);
       // A candidate that breaks T1 loses to the incumbent whatever else it
       // gains: the move is tried once more as made, solved for T1 alone.
@@ -567,10 +572,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   const ConstraintSet hygiene = HygieneConstraints(room, set);
   // Candidates' passing paths unmeasured; the report's before and after measured.
   auto hygiene_eval = [&](const Scene& sc, bool for_report = false) {
-    EvaluateOptions eo;
-    eo.want_paths = false;
-    eo.measure_passes = for_report;
-    return Evaluate(sc, room, hygiene, eo);
+    return Evaluate(sc, room, hygiene, SolverEvaluation(for_report));
   };
   double hygiene_deadline = Seconds(s.start) + 0.85 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
   // The last check of the file tells what checks cost here: the stage (and
@@ -655,9 +657,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         Scene t = moves[k].scene;
         Solver::Multipliers local = s.rho;
         std::vector<IterationRecord> trace;
-        EvaluateOptions eo;
-        eo.want_paths = false;
-        eo.measure_passes = false;
+        const EvaluateOptions eo = SolverEvaluation();
         if (!solve[k]) {
           ReattachChildren(&t, s.relatives);
           evals[k] = Evaluate(t, room, set, eo);
