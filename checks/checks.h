@@ -32,6 +32,7 @@ CheckResult CheckWindowClear(const Constraint&, const CheckContext&);
 CheckResult CheckPathClearance(const Constraint&, const CheckContext&);
 CheckResult CheckSightline(const Constraint&, const CheckContext&);
 CheckResult CheckReachable(const Constraint&, const CheckContext&);
+CheckResult CheckNavigable(const Constraint&, const CheckContext&);
 CheckResult CheckClearanceZone(const Constraint&, const CheckContext&);
 CheckResult CheckUseFaceOpen(const Constraint&, const CheckContext&);
 // zone_checks.cc

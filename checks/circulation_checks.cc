@@ -135,6 +135,95 @@ CheckResult CheckReachable(const Constraint& c, const CheckContext& ctx) {
   return r;
 }
 
+// Every spot of the floor where a disc of the width fits is reachable from
+// the origin: on a lattice of `cell_m` squares, the standable centres are
+// labelled by free-space component (exact, ClearanceSolver::LatticeComponents),
+// and each component is tested once, exactly, against the origin. Measured
+// is the lattice area of the components the disc cannot reach (pockets
+// behind furniture, a room half cut off); the lattice only estimates areas.
+CheckResult CheckNavigable(const Constraint& c, const CheckContext& ctx) {
+  CheckResult r = BeginResult(c, ctx);
+  const double w = c.Num("min_width_m");
+  const ClearanceSolver& cs = ctx.Clearance();
+  Vec2 lo = ctx.room.floor.vertices()[0], hi = lo;
+  for (const auto& v : ctx.room.floor.vertices()) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+  // At most about 40 000 lattice points, whatever the room.
+  double h = std::max(c.Num("cell_m"), std::sqrt((hi - lo).x() * (hi - lo).y() / 4e4));
+  const int nx = std::max(1, int(std::ceil((hi - lo).x() / h))), nz = std::max(1, int(std::ceil((hi - lo).y() / h)));
+  std::vector<Vec2> points;
+  points.reserve(size_t(nx) * nz);
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k < nz; ++k) points.push_back(lo + Vec2((i + 0.5) * h, (k + 0.5) * h));
+  std::vector<int> labels = cs.LatticeComponents(lo, h, nx, nz, w);
+  struct Part { int count = 0; int first = -1; bool reached = false; };
+  std::vector<Part> parts;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (labels[k] < 0) continue;
+    if (labels[k] >= int(parts.size())) parts.resize(labels[k] + 1);
+    Part& p = parts[labels[k]];
+    if (p.first < 0) p.first = int(k);
+    ++p.count;
+  }
+  const double cell_area = h * h;
+  int standable = 0;
+  for (const auto& p : parts) standable += p.count;
+  PathEnd from = ReachOrigin(c, ctx, w);
+  if (!from.segments.empty()) {
+    for (auto& p : parts) p.reached = cs.Connected(from, PathEnd::Point(points[p.first]), w);
+  } else if (!parts.empty()) {
+    // No door: the largest region is the one walked in (as the metric does).
+    std::max_element(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.count < b.count; })->reached = true;
+  }
+  // Each pocket: its area, its deepest lattice point (the witness a path is
+  // planned to) and the items it borders (nearest to one of its points).
+  struct Pocket { int label; double area; Vec2 witness; double depth = -1; std::vector<std::string> items; };
+  std::vector<Pocket> pockets;
+  std::vector<int> pocket_of(parts.size(), -1);
+  for (size_t l = 0; l < parts.size(); ++l)
+    if (!parts[l].reached && parts[l].count > 0) {
+      pocket_of[l] = int(pockets.size());
+      pockets.push_back({int(l), parts[l].count * cell_area, points[parts[l].first], -1, {}});
+    }
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (labels[k] < 0 || pocket_of[labels[k]] < 0) continue;
+    Pocket& pk = pockets[pocket_of[labels[k]]];
+    int nearest = -1;
+    double d = cs.Clearance(points[k], &nearest);
+    if (d > pk.depth) { pk.depth = d; pk.witness = points[k]; }
+    if (nearest >= 0 && std::find(pk.items.begin(), pk.items.end(), ctx.Name(nearest)) == pk.items.end())
+      pk.items.push_back(ctx.Name(nearest));
+  }
+  std::sort(pockets.begin(), pockets.end(), [](const Pocket& a, const Pocket& b) { return a.area > b.area; });
+  int reached = 0;
+  for (const auto& p : parts) reached += p.reached ? p.count : 0;
+  double cut_off = 0;
+  Json pj = Json::array();
+  for (const auto& pk : pockets) {
+    cut_off += pk.area;
+    for (const auto& name : pk.items) AddOffender(&r, name);
+    pj.push_back({{"witness", PointJson(pk.witness)}, {"area_m2", pk.area}, {"items", pk.items}});
+  }
+  FinishAtMost(&r, cut_off, c.Num("min_area_m2"), 1e-9);
+  r.unit = "m2";
+  r.data = {{"pockets", pj}, {"min_width_m", w}, {"cell_m", h}, {"standable_area_m2", standable * cell_area},
+            {"reachable_area_m2", reached * cell_area}, {"blockers", Json::array()}};
+  // What closes off the largest pocket: the items at the bottleneck of the
+  // widest way to it (moved apart by the solver's targeted moves).
+  if (!pockets.empty() && !from.segments.empty()) {
+    ClearanceReport rep = cs.Analyze(from, PathEnd::Point(pockets[0].witness), w, false);
+    for (int id : rep.bottleneck_ids)
+      if (id >= 0) {
+        AddOffender(&r, ctx.Name(id));
+        r.data["blockers"].push_back(ctx.Name(id));
+      }
+    r.data["bottleneck"] = PointJson(rep.bottleneck);
+  }
+  r.detail = pockets.empty() ? "every spot a " + Fmt(w) + " m disc fits in is reachable (" + Fmt(standable * cell_area, 2) + " m2)"
+                             : Fmt(cut_off, 2) + " of " + Fmt(standable * cell_area, 2) + " m2 where a " + Fmt(w) +
+                                   " m disc fits cut off, in " + std::to_string(pockets.size()) + " pocket(s)";
+  return r;
+}
+
 CheckResult CheckSightline(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   Vec2 a, b;

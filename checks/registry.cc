@@ -21,6 +21,7 @@ CheckFn FindCheck(const std::string& kind) {
       {"path_clearance", CheckPathClearance},
       {"sightline", CheckSightline},
       {"reachable", CheckReachable},
+      {"navigable", CheckNavigable},
       {"clearance_zone", CheckClearanceZone},
       {"near", CheckNear},
       {"facing", CheckFacing},

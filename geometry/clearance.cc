@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
 
@@ -308,6 +310,150 @@ bool ClearanceSolver::Connected(const PathEnd& s, const PathEnd& t, double width
     for (const auto& b : rt)
       if ((a - b).norm() < 1e-12 || !Separated(a, b, width)) return true;
   return false;
+}
+
+std::vector<int> ClearanceSolver::ComponentLabels(const std::vector<Vec2>& points, double width) const {
+  std::vector<char> free(points.size());
+  for (size_t k = 0; k < points.size(); ++k) free[k] = Clearance(points[k]) >= 0.5 * width;
+  return LabelFree(points, free, width);
+}
+
+std::vector<int> ClearanceSolver::LatticeComponents(const Vec2& origin, double cell, int nx, int nz, double width) const {
+  // Clearance capped at r + cell is all the lattice needs: whether a disc
+  // fits at a point (>= r), and whether the segment to a neighbour is
+  // certainly free (c_p + c_q >= 2 r + cell: clearance is 1-Lipschitz, so
+  // it stays >= r along the segment). Sites bucketed by their bounding box
+  // grown by the cap, so a point looks only at the sites of its bucket.
+  const double r = 0.5 * width, cap = r + cell;
+  const double bucket = std::max(cap, 0.25);
+  Vec2 lo = origin - Vec2(cap, cap);
+  const int bx = int(std::ceil((nx * cell + 2 * cap) / bucket)) + 1, bz = int(std::ceil((nz * cell + 2 * cap) / bucket)) + 1;
+  std::vector<std::vector<int>> buckets(size_t(bx) * bz);
+  auto bucket_of = [&](double v, double o, int count) { return std::clamp(int(std::floor((v - o) / bucket)), 0, count - 1); };
+  for (int s = 0; s < int(sites_.size()); ++s) {
+    Vec2 a = sites_[s].poly[0], b = a;
+    for (const auto& v : sites_[s].poly) { a = a.cwiseMin(v); b = b.cwiseMax(v); }
+    int x0 = bucket_of(a.x() - cap, lo.x(), bx), x1 = bucket_of(b.x() + cap, lo.x(), bx);
+    int z0 = bucket_of(a.y() - cap, lo.y(), bz), z1 = bucket_of(b.y() + cap, lo.y(), bz);
+    for (int i = x0; i <= x1; ++i)
+      for (int k = z0; k <= z1; ++k) buckets[size_t(i) * bz + k].push_back(s);
+  }
+  const size_t count = size_t(nx) * nz;
+  std::vector<Vec2> points(count);
+  std::vector<double> c(count, 0.0);
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k < nz; ++k) {
+      const size_t idx = size_t(i) * nz + k;
+      const Vec2 p = origin + Vec2((i + 0.5) * cell, (k + 0.5) * cell);
+      points[idx] = p;
+      if (!floor_.Contains(p)) continue;
+      double best = cap;
+      for (int s : buckets[size_t(bucket_of(p.x(), lo.x(), bx)) * bz + bucket_of(p.y(), lo.y(), bz)])
+        best = std::min(best, SiteDistance(p, sites_[s]));
+      c[idx] = best;
+    }
+  // Certified neighbours united; each union labelled once, exactly.
+  std::vector<int> root(count);
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  auto join = [&](size_t a, size_t b) {
+    if (c[a] >= r && c[b] >= r && c[a] + c[b] >= 2 * r + cell) root[find(int(a))] = find(int(b));
+  };
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k < nz; ++k) {
+      const size_t idx = size_t(i) * nz + k;
+      if (i + 1 < nx) join(idx, idx + nz);
+      if (k + 1 < nz) join(idx, idx + 1);
+    }
+  std::vector<char> rep(count, 0);
+  for (size_t k = 0; k < count; ++k) rep[k] = c[k] >= r && find(int(k)) == int(k);
+  std::vector<int> rep_labels = LabelFree(points, rep, width);
+  std::vector<int> labels(count, -1);
+  for (size_t k = 0; k < count; ++k)
+    if (c[k] >= r) labels[k] = rep_labels[find(int(k))];
+  return labels;
+}
+
+std::vector<int> ClearanceSolver::LabelFree(const std::vector<Vec2>& points, const std::vector<char>& free, double width) const {
+  // The touch graph at this width (Separated's edges), a spanning forest of
+  // it and the edges off the forest: each closes one fundamental cycle, and
+  // those span every cycle. Two free points are separated iff some cycle
+  // crosses the segment between them an odd number of times, i.e. iff their
+  // rays to far away cross some fundamental cycle with different parities.
+  // A ray's parity with cycle (i, j) is phi(i) ^ phi(j) ^ x(i, j), x(e) its
+  // crossings with edge e and phi(v) the XOR of x along the forest from v's
+  // root: one pass over the edges per point.
+  const int n = int(sites_.size());
+  struct E { int i, j; };
+  std::vector<E> edges;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (gaps_[i][j].distance < width - 1e-9) edges.push_back({i, j});
+  std::vector<int> root(n);
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  std::vector<std::vector<std::pair<int, int>>> tree(n);  // (neighbour, edge)
+  std::vector<int> off_tree;
+  for (int e = 0; e < int(edges.size()); ++e) {
+    int a = find(edges[e].i), b = find(edges[e].j);
+    if (a == b) { off_tree.push_back(e); continue; }
+    root[a] = b;
+    tree[edges[e].i].push_back({edges[e].j, e});
+    tree[edges[e].j].push_back({edges[e].i, e});
+  }
+  // Forest order: each site after its parent, with the edge to it.
+  std::vector<std::pair<int, int>> order;  // (site, edge from parent; -1 at a root)
+  std::vector<int> parent(n, -2);
+  for (int s = 0; s < n; ++s) {
+    if (parent[s] != -2) continue;
+    parent[s] = -1;
+    size_t head = order.size();
+    order.push_back({s, -1});
+    while (head < order.size()) {
+      int v = order[head++].first;
+      for (const auto& [u, e] : tree[v])
+        if (parent[u] == -2) { parent[u] = v; order.push_back({u, e}); }
+    }
+  }
+  // Rays end beyond everything embedded (sites, their reps and gap points;
+  // the walls are sites too).
+  Vec2 lo = Vec2::Zero(), hi = lo;
+  for (const auto& st : sites_)
+    for (const auto& v : st.poly) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+  const double reach = 2 * (hi - lo).norm() + 10;
+  // An irrational direction and nudge keep rays off the embedding's
+  // vertices (reps and closest points often sit on round coordinates).
+  const Vec2 dir = Vec2(0.8191520442889918, 0.5735764363510462) * reach;
+  const Vec2 nudge(0.4142135623730951e-7, -0.2360679774997897e-7);
+  std::vector<int> labels(points.size(), -1);
+  std::map<std::vector<uint64_t>, int> classes;
+  std::vector<uint8_t> x(edges.size()), phi(n);
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (!free[k]) continue;
+    const Vec2 a = points[k] + nudge, b = a + dir;
+    for (size_t e = 0; e < edges.size(); ++e) {
+      const Gap& g = gaps_[edges[e].i][edges[e].j];
+      const Vec2 poly[4] = {sites_[edges[e].i].rep, g.p, g.q, sites_[edges[e].j].rep};
+      int parity = 0;
+      for (int m = 0; m < 3; ++m)
+        if (ProperCross(a, b, poly[m], poly[m + 1])) parity ^= 1;
+      x[e] = uint8_t(parity);
+    }
+    for (const auto& [v, e] : order) phi[v] = e < 0 ? 0 : phi[parent[v]] ^ x[e];
+    std::vector<uint64_t> signature((off_tree.size() + 63) / 64, 0);
+    for (size_t c = 0; c < off_tree.size(); ++c) {
+      const E& e = edges[off_tree[c]];
+      if (phi[e.i] ^ phi[e.j] ^ x[off_tree[c]]) signature[c / 64] |= uint64_t(1) << (c % 64);
+    }
+    labels[k] = classes.emplace(std::move(signature), int(classes.size())).first->second;
+  }
+  return labels;
 }
 
 double ClearanceSolver::MaxWidth(const PathEnd& s, const PathEnd& t, double max_width, double tol) const {

@@ -57,6 +57,18 @@ class ClearanceSolver {
   std::vector<Vec2> ShortestPath(const PathEnd& s, const PathEnd& t, double width) const;
   // Distance from p to the nearest site (0 outside the floor).
   double Clearance(const Vec2& p, int* nearest_site = nullptr) const;
+  // The free-space component of each point for a disc of diameter `width`:
+  // -1 where the disc does not fit (clearance below width / 2), else a label,
+  // equal for two points exactly when the disc travels between them (what
+  // Connected answers pairwise, for many points at once: the touch graph is
+  // built once, and a point's label is the crossing parity of a ray from it
+  // with each fundamental cycle).
+  std::vector<int> ComponentLabels(const std::vector<Vec2>& points, double width) const;
+  // The same for the points origin + ((i + 0.5) cell, (k + 0.5) cell) of a
+  // square lattice, i < nx, k < nz (index i * nz + k), faster: neighbours
+  // whose clearances certify the segment between them free share a label
+  // without a test, and only one point of each such union is labelled.
+  std::vector<int> LatticeComponents(const Vec2& origin, double cell, int nx, int nz, double width) const;
 
   size_t site_count() const { return sites_.size(); }
 
@@ -77,6 +89,8 @@ class ClearanceSolver {
   std::vector<Vec2> FreeRepresentatives(const PathEnd& e, double r) const;
   bool Separated(const Vec2& s, const Vec2& t, double width, int* critical_i = nullptr, int* critical_j = nullptr) const;
   bool SegmentFree(const Vec2& a, const Vec2& b, double r) const;
+  // ComponentLabels of the points flagged free (the others -1).
+  std::vector<int> LabelFree(const std::vector<Vec2>& points, const std::vector<char>& free, double width) const;
 
   Polygon floor_;
   std::vector<Site> sites_;

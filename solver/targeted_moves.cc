@@ -316,9 +316,36 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
       m.description = "part " + A.name + " from " + scene.furniture[b].name + " (" + r.id + ")";
       done = true;
-    } else if (c->kind == "reachable" && r.data.contains("bottleneck") && r.data["blockers"].size() > 0 &&
-               UniformInt(rng, 3) != 0) {
-      // Widen the way to the cut-off items where it narrows: a blocker at the
+    } else if (c->kind == "navigable" && r.data.contains("pockets") && r.data["pockets"].size() > 0 &&
+               UniformInt(rng, 2) == 0) {
+      // Close a pocket instead of opening it: an item it borders slid into
+      // it, 5 cm at a time, as far as it fits (a sofa pushed back to the
+      // wall leaves no strip behind it).
+      const Json& pockets = r.data["pockets"];
+      const Json& pk = pockets[UniformInt(rng, 2) == 0 ? 0 : UniformInt(rng, int(pockets.size()))];
+      const Json& items = pk["items"];
+      if (items.empty()) continue;
+      int a = scene.ItemIndex(items[UniformInt(rng, int(items.size()))].get<std::string>());
+      if (a < 0) continue;
+      a = RootItem(scene, a);
+      if (!FloorMovable(scene.furniture[a])) continue;
+      const Item& A = scene.furniture[a];
+      Vec2 at(A.location.x(), A.location.z());
+      Vec2 to = Vec2(pk["witness"][0].get<double>(), pk["witness"][1].get<double>()) - at;
+      if (to.norm() < 1e-9) continue;
+      Vec2 p = at;
+      for (double t = 0.05; t <= to.norm() + 1e-9; t += 0.05) {
+        Vec2 q = at + t * to.normalized();
+        if (!Fits(m.scene, room, a, q, A.facing, 0.01)) break;
+        p = q;
+      }
+      if ((p - at).norm() < 0.04) continue;
+      PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
+      m.description = "close the pocket behind " + A.name + " (" + r.id + ")";
+      done = true;
+    } else if ((c->kind == "reachable" || c->kind == "navigable") && r.data.contains("bottleneck") &&
+               r.data["blockers"].size() > 0 && UniformInt(rng, 3) != 0) {
+      // Widen the way to the cut-off items (or pocket) where it narrows: a blocker at the
       // bottleneck pushed straight away from it, 10 to 40 cm.
       const Json& bl = r.data["blockers"];
       int a = scene.ItemIndex(bl[UniformInt(rng, int(bl.size()))].get<std::string>());

@@ -291,6 +291,23 @@ struct Builder {
     for (const auto& [d, i] : cut_off) PathTerms(s, ItemUseSideEnd(i, *ctx, depth), w);
   }
 
+  // The pockets the exact check finds get a path's terms from the origin to
+  // their deepest point, the kMaxPocketPaths largest (a pocket may also be
+  // closed instead: the targeted moves try that).
+  static constexpr int kMaxPocketPaths = 3;
+  void Navigable() {
+    CheckResult r = CheckNavigable(*con, *ctx);
+    if (!r.fail()) return;
+    double w = con->Num("min_width_m");
+    PathEnd s = ReachOrigin(*con, *ctx, w);
+    if (s.segments.empty()) return;
+    int n = 0;
+    for (const auto& pk : r.data["pockets"]) {
+      if (n++ == kMaxPocketPaths) break;
+      PathTerms(s, PathEnd::Point(Vec2(pk["witness"][0].get<double>(), pk["witness"][1].get<double>())), w);
+    }
+  }
+
   void PathTerms(const PathEnd& s, const PathEnd& t, double w) {
     // The exact planner's path at the required width; while there is none,
     // the widest passage there is (or the straight line between the ends),
@@ -541,6 +558,7 @@ struct Builder {
     else if (k == "threshold_clear") Threshold();
     else if (k == "window_clear") WindowClear();
     else if (k == "reachable") Reachable();
+    else if (k == "navigable") Navigable();
     else if (k == "use_face_open") UseFace();
     else if (k == "path_clearance") Path();
     else if (k == "clearance_zone") ClearanceZone();

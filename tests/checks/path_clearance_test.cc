@@ -5,6 +5,7 @@
 // ends point:[-2, 0] -> point:[2, 0]: each end has 1.0 m to the nearest wall,
 // so it admits any width up to 2.0 m and never is the bottleneck below that.
 #include <cmath>
+#include <map>
 
 #include "tests/checks/check_support.h"
 
@@ -337,6 +338,77 @@ TEST(ClearanceSolver, SegmentEndAgreesWithItsSampledPoints) {
   }
   EXPECT_GT(connected, 20);  // the sample exercises both answers
   EXPECT_LT(connected, compared - 20);
+}
+
+
+TEST(ClearanceSolver, ComponentLabelsAgreeWithThePairwisePredicate) {
+  // Two points share a label exactly when Connected joins them; -1 exactly
+  // where the disc does not fit. Random boxes in a square and an L floor.
+  Lcg g{11};
+  int pairs = 0, joined = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
+                              : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
+    std::vector<ClearanceObstacle> obs;
+    for (int k = 0; k < 5 + scene % 7; ++k) {
+      Box b{Pose2<double>{g.U(-1.8, 1.8), g.U(-1.8, 1.8), g.U(0, kPi)}, g.U(0.1, 0.7), g.U(0.1, 0.7)};
+      auto c = b.Corners();
+      obs.push_back({{c[0], c[1], c[2], c[3]}, k});
+    }
+    ClearanceSolver solver(floor, obs);
+    std::vector<Vec2> pts;
+    for (int k = 0; k < 20; ++k) pts.push_back({g.U(-1.9, 1.9), g.U(-1.9, 1.9)});
+    for (double w : {0.3, 0.6}) {
+      std::vector<int> labels = solver.ComponentLabels(pts, w);
+      for (size_t a = 0; a < pts.size(); ++a) {
+        EXPECT_EQ(labels[a] < 0, solver.Clearance(pts[a]) < 0.5 * w) << "scene " << scene;
+        for (size_t b = a + 1; b < pts.size(); ++b) {
+          if (labels[a] < 0 || labels[b] < 0) continue;
+          bool c = solver.Connected(PathEnd::Point(pts[a]), PathEnd::Point(pts[b]), w);
+          EXPECT_EQ(labels[a] == labels[b], c) << "scene " << scene << " width " << w;
+          ++pairs;
+          joined += c;
+        }
+      }
+    }
+  }
+  EXPECT_GT(joined, 100);  // the sample exercises both answers
+  EXPECT_LT(joined, pairs - 100) << joined << " of " << pairs;
+}
+
+
+TEST(ClearanceSolver, LatticeComponentsAgreeWithComponentLabels) {
+  // The lattice shortcut (certified neighbours share a label untested)
+  // labels every lattice point as the point-by-point labelling does, up to
+  // renaming: the same partition, the same points where no disc fits.
+  Lcg g{5};
+  for (int scene = 0; scene < 30; ++scene) {
+    Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
+                              : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
+    std::vector<ClearanceObstacle> obs;
+    for (int k = 0; k < 4 + scene % 8; ++k) {
+      Box b{Pose2<double>{g.U(-1.8, 1.8), g.U(-1.8, 1.8), g.U(0, kPi)}, g.U(0.1, 0.8), g.U(0.1, 0.8)};
+      auto c = b.Corners();
+      obs.push_back({{c[0], c[1], c[2], c[3]}, k});
+    }
+    ClearanceSolver solver(floor, obs);
+    const double cell = 0.07;
+    const int n = int(std::ceil(4.0 / cell));
+    std::vector<Vec2> pts;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < n; ++k) pts.push_back(Vec2(-2, -2) + Vec2((i + 0.5) * cell, (k + 0.5) * cell));
+    for (double w : {0.3, 0.5, 0.8}) {
+      std::vector<int> a = solver.LatticeComponents({-2, -2}, cell, n, n, w), b = solver.ComponentLabels(pts, w);
+      ASSERT_EQ(a.size(), b.size());
+      std::map<int, int> ab, ba;
+      for (size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a[k] < 0, b[k] < 0) << "scene " << scene << " point " << k;
+        if (a[k] < 0) continue;
+        EXPECT_EQ(ab.emplace(a[k], b[k]).first->second, b[k]) << "scene " << scene << " width " << w;
+        EXPECT_EQ(ba.emplace(b[k], a[k]).first->second, a[k]) << "scene " << scene << " width " << w;
+      }
+    }
+  }
 }
 
 }  // namespace

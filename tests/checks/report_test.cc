@@ -197,9 +197,11 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
     }
   }
   // The spare room uses every numeric kind of the spec, so the data check
-  // above covers them all; the extension kind `reachable` (not in the
-  // paper's case) has its data keys checked in checks/reachable_test.cc.
+  // above covers them all; the extension kinds `reachable` and `navigable`
+  // (not in the paper's case) have their data keys checked in
+  // checks/reachable_test.cc and checks/navigable_test.cc.
   numeric.erase("reachable");
+  numeric.erase("navigable");
   EXPECT_EQ(kinds_seen, numeric) << "examples/spare_room/constraints.json no longer uses every numeric kind; "
                                     "the per-kind data check needs another scene for the missing ones";
   for (int t = 1; t <= 6; ++t) {

@@ -52,7 +52,7 @@ TEST(ConstraintKinds, EveryKindOfTheSpecIsKnown) {
       "vlm_check"};
   for (const auto& k : spec) EXPECT_NE(FindKind(k), nullptr) << k;
   // Kinds beyond the spec are extensions, each documented in docs/format.md.
-  const std::vector<std::string> extensions = {"reachable"};
+  const std::vector<std::string> extensions = {"reachable", "navigable"};
   for (const auto& k : extensions) EXPECT_NE(FindKind(k), nullptr) << k;
   EXPECT_EQ(KindNames().size(), spec.size() + extensions.size());
   EXPECT_EQ(FindKind("size_ratio")->cls, KindClass::kCheckOnly);

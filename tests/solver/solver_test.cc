@@ -272,6 +272,29 @@ TEST(Solver, ReachabilityOpensTheWayToABoxedInShelf) {
   EXPECT_TRUE(reach(r.after).pass()) << reach(r.after).detail;
 }
 
+TEST(Solver, NavigabilityOpensOrClosesAPocketBehindASofa) {
+  // A sofa 0.8 m off the north wall, a cabinet closing the strip behind it
+  // at its west end, the east wall at the other: a disc's centre fits in
+  // about 0.45 m2 back there that nobody can walk to.
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "nav"}, {"criterion", "E1"}, {"kind", "navigable"}});
+  Case c = MakeCase(4.0, 3.5, {{"sofa", 1.0, -0.5, 2.0, 0.9, 180}, {"cabinet", -0.25, -1.35, 0.5, 0.8, 180}}, cons);
+  auto nav = [&](const Evaluation& e) {
+    for (const auto& r : e.results)
+      if (r.id == "nav") return r;
+    return CheckResult{};
+  };
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(before.t1_all_pass());
+  ASSERT_TRUE(nav(before).fail()) << nav(before).detail;
+  EXPECT_GT(nav(before).measured, 0.3);
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(nav(r.after).pass()) << nav(r.after).detail;
+}
+
 // The hygiene stage (solver/hygiene.h): what no constraint asks for.
 CheckResult HygieneResult(const Evaluation& e, const std::string& id) {
   for (const auto& r : e.results)
