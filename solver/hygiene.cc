@@ -12,9 +12,11 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
        "rule": "every floor item's use side reachable from the entry at 0.52 m"},
       {"id": "hygiene-no-tuck", "criterion": "S1", "tier": 3, "kind": "no_overlap",
        "rule": "no two footprints overlap, tucked chairs included"},
-      {"id": "hygiene-entry", "criterion": "E1", "tier": 4, "kind": "door_approach_clear", "depth_m": 1.2,
+      {"id": "hygiene-navigable", "criterion": "E1", "tier": 4, "kind": "navigable", "min_width_m": 0.5,
+       "rule": "every spot where a 0.5 m disc fits reachable from the entry: no pockets"},
+      {"id": "hygiene-entry", "criterion": "E1", "tier": 5, "kind": "door_approach_clear", "depth_m": 1.2,
        "rule": "the floor 1.2 m straight in from every door is clear"},
-      {"id": "hygiene-reach-0.62", "criterion": "E1", "tier": 5, "kind": "reachable", "min_width_m": 0.62,
+      {"id": "hygiene-reach-0.62", "criterion": "E1", "tier": 6, "kind": "reachable", "min_width_m": 0.62,
        "rule": "every floor item's use side reachable from the entry at 0.62 m"}
   ])");
   Json allow = Json::array();

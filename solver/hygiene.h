@@ -26,6 +26,6 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
 // file's tiers 1..rank; the stepping stones after them (the door
 // approaches, the wider reach) below every tier of the file.
 constexpr int kHygieneCirculationTiers = 3;
-constexpr int kHygieneTiers = 5;
+constexpr int kHygieneTiers = 6;
 
 }  // namespace f2s

@@ -623,6 +623,17 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
                                   Seconds(s.start) + round_s < phase_deadline;
          ++round) {
       auto round_start = Clock::now();
+      // The solved candidates get the terms of the goals up to the first
+      // that fails, not the later ones: those pull against it (a pocket's
+      // path through the spot a cut-off item needs) and cost their planning
+      // (docs/benchmarks.md "Navigability", session 8).
+      ConstraintSet hygiene_terms = hygiene;
+      for (int t = 1; t <= kHygieneTiers; ++t)
+        if (best_hyg.tiers[t].failed > 0) {
+          auto& cs = hygiene_terms.constraints;
+          cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const Constraint& c) { return c.tier > t; }), cs.end());
+          break;
+        }
       auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
       // Moves for the file's failures too, under the same order: what a
       // hygiene move cost a tier ranked below it may be won back.
@@ -671,7 +682,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
           std::vector<char> near = ItemsNearMove(best, t, opt.search_radius_m);
           bool moved = std::find(near.begin(), near.end(), char(1)) != near.end();
           const std::vector<char>* free_items = opt.search_radius_m >= 0 && moved ? &near : nullptr;
-          s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene, 1.0, free_items);
+          s.SolveWith(&t, 6, 0, 80, &local, &trace, &hygiene_terms, 1.0, free_items);
           s.SolveWith(&t, 1, 1, 60, &local, &trace, nullptr, 1.0, free_items);
           evals[k] = Evaluate(t, room, set, eo);
           // A local polish can jam a freed item against a held one (a bed 1 mm
