@@ -176,13 +176,13 @@ CheckResult CheckNavigable(const Constraint& c, const CheckContext& ctx) {
   }
   // Each pocket: its area, its deepest lattice point (the witness a path is
   // planned to) and the items it borders (nearest to one of its points).
-  struct Pocket { int label; double area; Vec2 witness; double depth = -1; std::vector<std::string> items; };
+  struct Pocket { double area; Vec2 witness; double depth = -1; std::vector<std::string> items; };
   std::vector<Pocket> pockets;
   std::vector<int> pocket_of(parts.size(), -1);
   for (size_t l = 0; l < parts.size(); ++l)
     if (!parts[l].reached && parts[l].count > 0) {
       pocket_of[l] = int(pockets.size());
-      pockets.push_back({int(l), parts[l].count * cell_area, points[parts[l].first], -1, {}});
+      pockets.push_back({parts[l].count * cell_area, points[parts[l].first], -1, {}});
     }
   for (size_t k = 0; k < points.size(); ++k) {
     if (labels[k] < 0 || pocket_of[labels[k]] < 0) continue;

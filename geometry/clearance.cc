@@ -329,7 +329,10 @@ std::vector<int> ClearanceSolver::LatticeComponents(const Vec2& origin, double c
   Vec2 lo = origin - Vec2(cap, cap);
   const int bx = int(std::ceil((nx * cell + 2 * cap) / bucket)) + 1, bz = int(std::ceil((nz * cell + 2 * cap) / bucket)) + 1;
   std::vector<std::vector<int>> buckets(size_t(bx) * bz);
-  auto bucket_of = [&](double v, double o, int count) { return std::clamp(int(std::floor((v - o) / bucket)), 0, count - 1); };
+  // Clamped before the conversion: an item far outside the floor must not overflow an int.
+  auto bucket_of = [&](double v, double o, int count) {
+    return int(std::clamp(std::floor((v - o) / bucket), 0.0, double(count - 1)));
+  };
   for (int s = 0; s < int(sites_.size()); ++s) {
     Vec2 a = sites_[s].poly[0], b = a;
     for (const auto& v : sites_[s].poly) { a = a.cwiseMin(v); b = b.cwiseMax(v); }

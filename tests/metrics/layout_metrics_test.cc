@@ -143,5 +143,34 @@ TEST(LayoutMetrics, TheAgentWidthDecides) {
   EXPECT_NEAR(find(Measure(furniture, wide)).widest_m, 0.45, 0.01);
 }
 
+
+TEST(LayoutMetrics, TheNavigableCheckAgreesWithTheRaster) {
+  // Two independent measures of one thing: the metric's 2 cm raster (a
+  // distance transform and a flood fill) and the `navigable` check (exact
+  // components, 5 cm lattice areas). Random boxes in the 6 x 4 m room.
+  uint64_t seed = 3;
+  auto u = [&](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(seed >> 11) / 9007199254740992.0;
+  };
+  int cut = 0;
+  for (int scene = 0; scene < 16; ++scene) {
+    Json items = Json::array();
+    for (int k = 0; k < 8 + scene % 5; ++k)
+      items.push_back(Floor("box_" + std::to_string(k), u(-2.6, 2.6), u(-1.6, 1.6), u(0.3, 1.8), u(0.3, 0.9), 0.8,
+                            std::round(u(0, 4)) * 90 + (scene % 3 == 0 ? u(-20, 20) : 0)));
+    Json json = SceneJson(Room6x4WithDoor(), items);
+    LayoutMetrics m = Measure(items);
+    Json nav{{"criterion", "E1"}, {"kind", "navigable"}, {"min_width_m", 0.5}, {"cell_m", 0.05}};
+    CheckResult r = CheckOne(json, nav);
+    double standable = r.data["standable_area_m2"].get<double>();
+    double share = standable > 0 ? r.data["reachable_area_m2"].get<double>() / standable : 0.0;
+    EXPECT_NEAR(share, m.navigability, 0.05) << "scene " << scene << ": " << r.detail;
+    EXPECT_NEAR(standable, m.standable_area_m2, 0.05 * m.standable_area_m2 + 0.05) << "scene " << scene;
+    cut += m.navigability < 0.97;
+  }
+  EXPECT_GE(cut, 3);  // the sample has pockets to agree on
+}
+
 }  // namespace
 }  // namespace f2s
