@@ -403,6 +403,25 @@ TEST(Solver, HygieneOpensTheWayToACutOffCabinetWithoutCostingAPass) {
       << HygieneResult(r.hygiene_after, "hygiene-reach-0.62").detail;
 }
 
+TEST(Solver, HygieneRemovesAPocketNoConstraintAsksAbout) {
+  // The pocket behind the sofa of the navigable test above, with a file
+  // that does not mention navigability: the stage's fourth goal removes it,
+  // and every item stays reachable.
+  Case c = MakeCase(4.0, 3.5, {{"sofa", 1.0, -0.5, 2.0, 0.9, 180}, {"cabinet", -0.25, -1.35, 0.5, 0.8, 180}},
+                    BasicConstraints());
+  c.scene.furniture[0].category = "sofa";
+  c.scene.furniture[1].category = "storage";
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(HygieneResult(r.hygiene_before, "hygiene-navigable").fail());
+  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-navigable").pass())
+      << HygieneResult(r.hygiene_after, "hygiene-navigable").detail;
+  EXPECT_TRUE(HygieneResult(r.hygiene_after, "hygiene-reach-0.52").pass())
+      << HygieneResult(r.hygiene_after, "hygiene-reach-0.52").detail;
+}
+
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
