@@ -74,7 +74,7 @@ struct PxRect {
 
 enum class Key {
   kWall, kDoor, kWindow, kOpening, kRadiator, kVent, kItem, kMounted, kZoneHull, kZoneRect,
-  kClearOk, kClearBad, kPath, kPathFail, kBottleneck, kOffender
+  kClearOk, kClearBad, kPath, kPathFail, kBottleneck, kPocket, kOffender
 };
 
 struct LegendEntry {
@@ -91,6 +91,14 @@ struct PathInfo {
   Vec2 bottleneck = Vec2::Zero();
   double max_width = 0, min_width = 0;
   Rgba color;
+};
+
+// A pocket a failing `navigable` check found: floor a disc fits in that it
+// cannot walk to, marked at its deepest spot.
+struct PocketMark {
+  std::string id;
+  Vec2 witness = Vec2::Zero();
+  double area = 0, width = 0;
 };
 
 struct ClearBox {
@@ -253,6 +261,7 @@ struct PlanView::Data {
   std::vector<CheckResult> results;  // this mode's
   std::vector<size_t> failures;      // indices into results, by tier
   std::vector<PathInfo> paths;
+  std::vector<PocketMark> pockets;
   std::vector<ClearBox> clears;
   std::vector<ZoneShape> zones;
   std::set<std::string> offenders;
@@ -280,6 +289,7 @@ struct PlanView::Data {
   void DrawClearances(Canvas* c) const;
   void DrawWalls(Canvas* c) const;
   void DrawPaths(Canvas* c, std::vector<PxRect>* taken) const;
+  void DrawPockets(Canvas* c, std::vector<PxRect>* taken) const;
   void DrawOffenders(Canvas* c) const;
   void DrawItemLabels(Canvas* c, std::vector<PxRect>* taken) const;
   void DrawOpeningLabels(Canvas* c) const;
@@ -329,6 +339,16 @@ void PlanView::Data::Collect(const PlanInput& in) {
       p.min_width = r.threshold;
       p.color = p.pass ? kPathColors[path_index++ % kPathColors.size()] : kWarn;
       paths.push_back(p);
+    }
+    if (r.kind == "navigable" && r.fail() && r.data.is_object() && r.data.contains("pockets") &&
+        r.data.at("pockets").is_array()) {
+      for (const auto& pk : r.data.at("pockets")) {
+        PocketMark m;
+        m.id = r.id;
+        m.area = JsonNum(pk, "area_m2", 0);
+        m.width = JsonNum(r.data, "min_width_m", 0.5);
+        if (pk.contains("witness") && ParsePoint(pk.at("witness"), &m.witness)) pockets.push_back(m);
+      }
     }
     if (r.kind == "clearance_zone" && r.data.is_object() && r.data.contains("zones") && r.data.at("zones").is_array()) {
       for (const auto& z : r.data.at("zones")) {
@@ -432,6 +452,7 @@ void PlanView::Data::Collect(const PlanInput& in) {
   bool bottleneck = false;
   for (const auto& p : paths) bottleneck = bottleneck || p.has_bottleneck;
   if (bottleneck) add(Key::kBottleneck, "bottleneck, clear width");
+  if (!pockets.empty()) add(Key::kPocket, "pocket: floor the agent fits in but cannot reach");
   if (!offenders.empty() || heat_offender) add(Key::kOffender, "offender of a failing constraint");
 
   // Title and summary.
@@ -826,6 +847,31 @@ void PlanView::Data::DrawPaths(Canvas* c, std::vector<PxRect>* taken) const {
   c->EndGroup();
 }
 
+void PlanView::Data::DrawPockets(Canvas* c, std::vector<PxRect>* taken) const {
+  if (pockets.empty()) return;
+  c->BeginGroup("pockets");
+  Font f;
+  f.size = font * 0.9;
+  f.bold = true;
+  f.color = kWarn;
+  f.halo = kHalo;
+  for (const auto& m : pockets) {
+    std::string text = "pocket " + Num(m.area) + " m2";
+    c->BeginGroup("pocket fail", m.id + ": " + Num(m.area) + " m2 a " + Num(m.width) + " m disc fits in but cannot reach");
+    Px at = frame.P(m.witness);
+    double r = std::max(4.0, 0.5 * m.width * frame.s);
+    c->NextClass("pocket-marker");
+    c->Circle(at, r, Paint::FillLine(kWarn.WithAlpha(0.15), kWarn, 1.4, {3, 2}));
+    double tw = EstimateTextWidth(text, f);
+    Px q = at + Px(-0.5 * tw, 0.35 * f.size);
+    taken->push_back({q.x(), q.y() - f.size, q.x() + tw, q.y() + 0.25 * f.size});
+    c->NextClass("pocket-label");
+    c->Text(q, text, f);
+    c->EndGroup();
+  }
+  c->EndGroup();
+}
+
 void PlanView::Data::DrawOffenders(Canvas* c) const {
   if (offenders.empty() && !heat_offender) return;
   c->BeginGroup("offenders");
@@ -1032,6 +1078,7 @@ void PlanView::Data::DrawSwatch(Canvas* c, const LegendEntry& e, double x, doubl
               Paint::Line(e.color, 2.4, e.key == Key::kPathFail ? std::vector<double>{6, 4} : std::vector<double>{}), false);
       break;
     case Key::kBottleneck: c->Circle(Px(x + w / 2, y + h / 2), 6, Paint::FillLine(kInk.WithAlpha(0.06), kInk, 1.2, {2, 2})); break;
+    case Key::kPocket: c->Circle(Px(x + w / 2, y + h / 2), 6, Paint::FillLine(kWarn.WithAlpha(0.15), kWarn, 1.4, {3, 2})); break;
     case Key::kOffender: c->Poly(box, Paint::FillLine(kItemDefault, kWarn, 2.6)); break;
   }
 }
@@ -1109,6 +1156,7 @@ void PlanView::Draw(Canvas* c) const {
   d.DrawOffenders(c);
   std::vector<PxRect> taken;
   d.DrawPaths(c, &taken);
+  d.DrawPockets(c, &taken);
   d.DrawZoneLabels(c, &taken);
   d.DrawItemLabels(c, &taken);
   d.DrawOpeningLabels(c);

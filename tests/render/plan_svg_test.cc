@@ -142,6 +142,27 @@ TEST(PlanSvg, BlockedPathShowsTheBottleneck) {
   EXPECT_TRUE(markers[0]->HasClass("fail"));
 }
 
+TEST(PlanSvg, APocketIsMarkedWhereItIs) {
+  f2s::Json furn = TestFurniture();
+  furn.push_back({{"name", "partition"}, {"orientation", "directional"}, {"location", {0, 1.0, 0.7}},
+                  {"dimensions", {4.0, 2.0, 0.3}}, {"facing", 180}});
+  f2s::Json cons = TestConstraints();
+  cons["constraints"].push_back({{"id", "E1-navigable"}, {"criterion", "E1"}, {"kind", "navigable"}});
+  Case c = MakeCase(furn, cons);
+  auto root = ParseOrFail(RenderPlanSvg(PlanInput{&c.scene, &c.room, &c.set, nullptr}, "day"));
+  ASSERT_TRUE(root);
+  auto pockets = root->All("g", "pocket");
+  ASSERT_GE(pockets.size(), 1u);
+  bool labelled = false;
+  for (const auto* t : root->All("text", "pocket-label")) labelled = labelled || t->AllText().find("m2") != std::string::npos;
+  EXPECT_TRUE(labelled);
+  // Without a pocket, no marker.
+  Case open = MakeCase(TestFurniture(), cons);
+  auto root2 = ParseOrFail(RenderPlanSvg(PlanInput{&open.scene, &open.room, &open.set, nullptr}, "day"));
+  ASSERT_TRUE(root2);
+  EXPECT_TRUE(root2->All("g", "pocket").empty());
+}
+
 TEST(PlanSvg, SolverZonesFromTheScene) {
   Case c = MakeCase();
   // What the solver records: a free rectangle per zone and mode.
