@@ -306,6 +306,20 @@ struct Lcg {
   }
 };
 
+// Random boxes (`min_boxes` + scene % `spread` of them, sides 0.1 to
+// `max_side`) in a 4 x 4 square (odd scenes) or an L floor (even ones).
+ClearanceSolver RandomScene(Lcg* g, int scene, int min_boxes, int spread, double max_side) {
+  Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
+                            : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
+  std::vector<ClearanceObstacle> obs;
+  for (int k = 0; k < min_boxes + scene % spread; ++k) {
+    Box b{Pose2<double>{g->U(-1.8, 1.8), g->U(-1.8, 1.8), g->U(0, kPi)}, g->U(0.1, max_side), g->U(0.1, max_side)};
+    auto c = b.Corners();
+    obs.push_back({{c[0], c[1], c[2], c[3]}, k});
+  }
+  return ClearanceSolver(floor, obs);
+}
+
 TEST(ClearanceSolver, SegmentEndAgreesWithItsSampledPoints) {
   // A segment end connects iff some point of it does. Point ends use only
   // the clearance at the point; segment ends use the exact blocked
@@ -314,15 +328,7 @@ TEST(ClearanceSolver, SegmentEndAgreesWithItsSampledPoints) {
   Lcg g{7};
   int compared = 0, connected = 0;
   for (int scene = 0; scene < 60; ++scene) {
-    Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
-                              : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
-    std::vector<ClearanceObstacle> obs;
-    for (int k = 0; k < 2 + scene % 6; ++k) {
-      Box b{Pose2<double>{g.U(-1.8, 1.8), g.U(-1.8, 1.8), g.U(0, kPi)}, g.U(0.1, 0.6), g.U(0.1, 0.6)};
-      auto c = b.Corners();
-      obs.push_back({{c[0], c[1], c[2], c[3]}, k});
-    }
-    ClearanceSolver solver(floor, obs);
+    ClearanceSolver solver = RandomScene(&g, scene, 2, 6, 0.6);
     Vec2 a(g.U(-1.9, 1.9), g.U(-1.9, 1.9));
     Vec2 b = a + Vec2(g.U(-0.5, 0.5), g.U(-0.5, 0.5));
     PathEnd t = PathEnd::Point({g.U(-1.9, 1.9), g.U(-1.9, 1.9)});
@@ -340,22 +346,13 @@ TEST(ClearanceSolver, SegmentEndAgreesWithItsSampledPoints) {
   EXPECT_LT(connected, compared - 20);
 }
 
-
 TEST(ClearanceSolver, ComponentLabelsAgreeWithThePairwisePredicate) {
   // Two points share a label exactly when Connected joins them; -1 exactly
   // where the disc does not fit. Random boxes in a square and an L floor.
   Lcg g{11};
   int pairs = 0, joined = 0;
   for (int scene = 0; scene < 40; ++scene) {
-    Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
-                              : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
-    std::vector<ClearanceObstacle> obs;
-    for (int k = 0; k < 5 + scene % 7; ++k) {
-      Box b{Pose2<double>{g.U(-1.8, 1.8), g.U(-1.8, 1.8), g.U(0, kPi)}, g.U(0.1, 0.7), g.U(0.1, 0.7)};
-      auto c = b.Corners();
-      obs.push_back({{c[0], c[1], c[2], c[3]}, k});
-    }
-    ClearanceSolver solver(floor, obs);
+    ClearanceSolver solver = RandomScene(&g, scene, 5, 7, 0.7);
     std::vector<Vec2> pts;
     for (int k = 0; k < 20; ++k) pts.push_back({g.U(-1.9, 1.9), g.U(-1.9, 1.9)});
     for (double w : {0.3, 0.6}) {
@@ -383,15 +380,7 @@ TEST(ClearanceSolver, LatticeComponentsAgreeWithComponentLabels) {
   // renaming: the same partition, the same points where no disc fits.
   Lcg g{5};
   for (int scene = 0; scene < 30; ++scene) {
-    Polygon floor = scene % 2 ? Polygon({{-2, -2}, {2, -2}, {2, 2}, {-2, 2}})
-                              : Polygon({{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}});
-    std::vector<ClearanceObstacle> obs;
-    for (int k = 0; k < 4 + scene % 8; ++k) {
-      Box b{Pose2<double>{g.U(-1.8, 1.8), g.U(-1.8, 1.8), g.U(0, kPi)}, g.U(0.1, 0.8), g.U(0.1, 0.8)};
-      auto c = b.Corners();
-      obs.push_back({{c[0], c[1], c[2], c[3]}, k});
-    }
-    ClearanceSolver solver(floor, obs);
+    ClearanceSolver solver = RandomScene(&g, scene, 4, 8, 0.8);
     const double cell = 0.07;
     const int n = int(std::ceil(4.0 / cell));
     std::vector<Vec2> pts;
