@@ -150,11 +150,9 @@ CheckResult CheckNavigable(const Constraint& c, const CheckContext& ctx) {
   // At most about 40 000 lattice points, whatever the room.
   double h = std::max(c.Num("cell_m"), std::sqrt((hi - lo).x() * (hi - lo).y() / 4e4));
   const int nx = std::max(1, int(std::ceil((hi - lo).x() / h))), nz = std::max(1, int(std::ceil((hi - lo).y() / h)));
-  std::vector<Vec2> points;
-  points.reserve(size_t(nx) * nz);
-  for (int i = 0; i < nx; ++i)
-    for (int k = 0; k < nz; ++k) points.push_back(lo + Vec2((i + 0.5) * h, (k + 0.5) * h));
   std::vector<int> labels = cs.LatticeComponents(lo, h, nx, nz, w);
+  std::vector<Vec2> points(labels.size());
+  for (size_t k = 0; k < points.size(); ++k) points[k] = ClearanceSolver::LatticePoint(lo, h, nz, k);
   struct Part { int count = 0; int first = -1; bool reached = false; };
   std::vector<Part> parts;
   for (size_t k = 0; k < points.size(); ++k) {

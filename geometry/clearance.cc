@@ -344,17 +344,14 @@ std::vector<int> ClearanceSolver::LatticeComponents(const Vec2& origin, double c
   const size_t count = size_t(nx) * nz;
   std::vector<Vec2> points(count);
   std::vector<double> c(count, 0.0);
-  for (int i = 0; i < nx; ++i)
-    for (int k = 0; k < nz; ++k) {
-      const size_t idx = size_t(i) * nz + k;
-      const Vec2 p = origin + Vec2((i + 0.5) * cell, (k + 0.5) * cell);
-      points[idx] = p;
-      if (!floor_.Contains(p)) continue;
-      double best = cap;
-      for (int s : buckets[size_t(bucket_of(p.x(), lo.x(), bx)) * bz + bucket_of(p.y(), lo.y(), bz)])
-        best = std::min(best, SiteDistance(p, sites_[s]));
-      c[idx] = best;
-    }
+  for (size_t idx = 0; idx < count; ++idx) {
+    const Vec2 p = points[idx] = LatticePoint(origin, cell, nz, idx);
+    if (!floor_.Contains(p)) continue;
+    double best = cap;
+    for (int s : buckets[size_t(bucket_of(p.x(), lo.x(), bx)) * bz + bucket_of(p.y(), lo.y(), bz)])
+      best = std::min(best, SiteDistance(p, sites_[s]));
+    c[idx] = best;
+  }
   // Certified neighbours united; each union labelled once, exactly.
   std::vector<int> root(count);
   std::iota(root.begin(), root.end(), 0);

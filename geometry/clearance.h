@@ -69,6 +69,10 @@ class ClearanceSolver {
   // whose clearances certify the segment between them free share a label
   // without a test, and only one point of each such union is labelled.
   std::vector<int> LatticeComponents(const Vec2& origin, double cell, int nx, int nz, double width) const;
+  // Point `index` (i * nz + k) of that lattice.
+  static Vec2 LatticePoint(const Vec2& origin, double cell, int nz, size_t index) {
+    return origin + Vec2((double(index / size_t(nz)) + 0.5) * cell, (double(index % size_t(nz)) + 0.5) * cell);
+  }
 
   size_t site_count() const { return sites_.size(); }
 

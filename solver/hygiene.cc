@@ -1,5 +1,8 @@
 #include "solver/hygiene.h"
 
+#include <algorithm>
+
+#include "checks/evaluate.h"
 #include "dsl/constraints_io.h"
 
 namespace f2s {
@@ -33,6 +36,17 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
                              {"kind", "path_clearance"}, {"from", "door:" + entry->name}, {"to", "door:" + o.name},
                              {"min_width_m", 0.52}, {"rule", "the other doors reachable from the entry at 0.52 m"}});
   return ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "<hygiene>");
+}
+
+ConstraintSet GoalsThroughFirstFailing(const ConstraintSet& goals, const Evaluation& eval) {
+  ConstraintSet out = goals;
+  for (int t = 1; t <= kHygieneTiers; ++t)
+    if (eval.tiers[t].failed > 0) {
+      auto& cs = out.constraints;
+      cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const Constraint& c) { return c.tier > t; }), cs.end());
+      break;
+    }
+  return out;
 }
 
 }  // namespace f2s

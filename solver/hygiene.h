@@ -4,18 +4,22 @@
 // beyond the tucks the file allows; every floor item's use side reachable
 // from the entry by a 0.52 m disc; no overlap at all, the tucked chairs
 // included (an evaluator counts box overlaps; the paper lets a chair tuck,
-// it does not ask it to); the floor 1.2 m straight in from each door clear
-// (most cut-off layouts are a pocket just past the door swing, and clearing
-// it is progress before the next item becomes reachable); every use side
-// reachable by a 0.62 m disc. The widths sit 2 cm above the 0.5 and 0.6 m
-// an evaluator's agent is often given. The solver's last stage works on
-// these on the base geometry (docs/solver.md "Hygiene").
+// it does not ask it to); every spot of the floor a 0.5 m disc fits in
+// reachable (no pockets: the navigability metric); the floor 1.2 m
+// straight in from each door clear (most cut-off layouts are a pocket just
+// past the door swing, and clearing it is progress before the next item
+// becomes reachable); every use side reachable by a 0.62 m disc. The reach
+// widths sit 2 cm above the 0.5 and 0.6 m an evaluator's agent is often
+// given. The solver's last stage works on these on the base geometry
+// (docs/solver.md "Hygiene").
 #include "dsl/constraints.h"
 #include "dsl/room.h"
 
 namespace f2s {
 
-// The hygiene goals as a constraint set of their own, tiers 1-5 in the
+struct Evaluation;
+
+// The hygiene goals as a constraint set of their own, tiers 1-6 in the
 // order above, on the scene's base geometry (one implicit mode); with the
 // items at tier 2, every other door and open threshold of `room` reachable
 // from the entry at 0.52 m. Tier 1 allows the pairs `file`'s `no_overlap`
@@ -23,9 +27,15 @@ namespace f2s {
 ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& file);
 // Tiers 1..kHygieneCirculationTiers (what the metrics count: overlaps and
 // items cut off at 0.5 m) rank at the solver's `hygiene_rank`, after the
-// file's tiers 1..rank; the stepping stones after them (the door
-// approaches, the wider reach) below every tier of the file.
+// file's tiers 1..rank; the others (no pockets, the door approaches, the
+// wider reach) below every tier of the file.
 constexpr int kHygieneCirculationTiers = 3;
 constexpr int kHygieneTiers = 6;
+
+// The goals whose terms a solved hygiene candidate gets: those up to the
+// first that fails in `eval` (all of them when none does). A later goal's
+// terms measured worse: with every goal's terms, the generated rooms ended
+// with fewer items reachable (docs/benchmarks.md, session 8).
+ConstraintSet GoalsThroughFirstFailing(const ConstraintSet& goals, const Evaluation& eval);
 
 }  // namespace f2s

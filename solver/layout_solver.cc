@@ -623,17 +623,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
                                   Seconds(s.start) + round_s < phase_deadline;
          ++round) {
       auto round_start = Clock::now();
-      // The solved candidates get the terms of the goals up to the first
-      // that fails, not the later ones: those pull against it (a pocket's
-      // path through the spot a cut-off item needs) and cost their planning
-      // (docs/benchmarks.md "Navigability", session 8).
-      ConstraintSet hygiene_terms = hygiene;
-      for (int t = 1; t <= kHygieneTiers; ++t)
-        if (best_hyg.tiers[t].failed > 0) {
-          auto& cs = hygiene_terms.constraints;
-          cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const Constraint& c) { return c.tier > t; }), cs.end());
-          break;
-        }
+      const ConstraintSet hygiene_terms = GoalsThroughFirstFailing(hygiene, best_hyg);
       auto moves = ProposeMoves(best, room, hygiene, best_hyg, &rng, batch);
       // Moves for the file's failures too, under the same order: what a
       // hygiene move cost a tier ranked below it may be won back.
