@@ -14,10 +14,15 @@ struct BoxShape {
 
 template <typename T>
 Box2<T> MakeBox(const T* pose, const BoxShape& s) {
-  Pose2<T> p{pose[0], pose[1], pose[2]};
-  Vec2T<T> c = p.ToWorld(T(s.ox), T(s.oz));
   Box2<T> b;
-  b.pose = Pose2<T>{c.x(), c.y(), pose[2] + T(s.dyaw)};
+  if (s.ox == 0 && s.oz == 0) {
+    // No offset: no rotation of it either (a sine and cosine per residual
+    // otherwise, the largest single cost of the overlap terms).
+    b.pose = Pose2<T>{pose[0], pose[1], pose[2] + T(s.dyaw)};
+  } else {
+    Vec2T<T> c = Pose2<T>{pose[0], pose[1], pose[2]}.ToWorld(T(s.ox), T(s.oz));
+    b.pose = Pose2<T>{c.x(), c.y(), pose[2] + T(s.dyaw)};
+  }
   b.half_w = T(s.hw);
   b.half_d = T(s.hd);
   return b;

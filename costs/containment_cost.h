@@ -40,19 +40,30 @@ class BoxInFloorCost {
   template <typename T>
   T SignedDistance(const Vec2T<T>& p) const {
     // Value from the nearest edge (differentiable), sign from the exact test.
-    T best = T(1e9);
-    for (size_t i = 0; i < floor_.size(); ++i) {
-      Vec2 a = floor_.EdgeStart(i), e = floor_.Edge(i);
-      double l2 = e.squaredNorm();
-      T t = ((p.x() - T(a.x())) * T(e.x()) + (p.y() - T(a.y())) * T(e.y())) / T(l2);
-      if (t < T(0)) t = T(0);
-      if (t > T(1)) t = T(1);
-      T dx = p.x() - (T(a.x()) + t * T(e.x())), dz = p.y() - (T(a.y()) + t * T(e.y()));
-      T d = SafeNorm(dx, dz);
-      if (d < best) best = d;
-    }
+    // The nearest edge is found on the values alone (the same arithmetic,
+    // so the same edge), and only its distance carries derivatives.
     Vec2 pv(Scalar(p.x()), Scalar(p.y()));
-    return floor_.Contains(pv) ? -best : best;
+    size_t nearest = 0;
+    double best = 1e9;
+    for (size_t i = 0; i < floor_.size(); ++i) {
+      double d = EdgeDistance(pv.x(), pv.y(), i);
+      if (d < best) {
+        best = d;
+        nearest = i;
+      }
+    }
+    T d = best < 1e9 ? EdgeDistance(p.x(), p.y(), nearest) : T(1e9);
+    return floor_.Contains(pv) ? -d : d;
+  }
+  template <typename T>
+  T EdgeDistance(const T& px, const T& pz, size_t i) const {
+    Vec2 a = floor_.EdgeStart(i), e = floor_.Edge(i);
+    double l2 = e.squaredNorm();
+    T t = ((px - T(a.x())) * T(e.x()) + (pz - T(a.y())) * T(e.y())) / T(l2);
+    if (t < T(0)) t = T(0);
+    if (t > T(1)) t = T(1);
+    T dx = px - (T(a.x()) + t * T(e.x())), dz = pz - (T(a.y()) + t * T(e.y()));
+    return SafeNorm(dx, dz);
   }
   static double Scalar(double v) { return v; }
   template <typename J>

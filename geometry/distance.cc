@@ -84,13 +84,21 @@ double PointConvexDistance(const Vec2& p, const std::vector<Vec2>& poly, Vec2* c
     if (closest) *closest = p;
     return 0.0;
   }
+  if (!closest) {
+    // Squared distances, one square root: the same value (the root is
+    // correctly rounded and monotonic, and norm() is the root of the square).
+    double best2 = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < poly.size(); ++i)
+      best2 = std::min(best2, (p - ClosestPointOnSegment(p, poly[i], poly[(i + 1) % poly.size()])).squaredNorm());
+    return std::sqrt(best2);
+  }
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < poly.size(); ++i) {
     Vec2 q = ClosestPointOnSegment(p, poly[i], poly[(i + 1) % poly.size()]);
     double d = (p - q).norm();
     if (d < best) {
       best = d;
-      if (closest) *closest = q;
+      *closest = q;
     }
   }
   return best;

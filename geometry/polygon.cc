@@ -48,7 +48,8 @@ Vec2 Polygon::Centroid() const {
 }
 
 bool Polygon::Contains(const Vec2& p) const {
-  if (BoundaryDistance(p) <= 1e-12) return true;
+  // The ray cast first: most queries are inside, and the boundary test (a
+  // distance per edge) then decides nothing.
   bool inside = false;
   for (size_t i = 0, j = v_.size() - 1; i < v_.size(); j = i++) {
     const Vec2& a = v_[i];
@@ -58,7 +59,20 @@ bool Polygon::Contains(const Vec2& p) const {
       if (p.x() < x) inside = !inside;
     }
   }
-  return inside;
+  if (inside) return true;
+  // On the boundary (within 1e-12) counts as inside. An edge whose bounding
+  // box p is well outside (1e-9, far above the distance's rounding) is
+  // farther than that: only the others are measured.
+  const double slack = 1e-9;
+  for (size_t i = 0; i < v_.size(); ++i) {
+    const Vec2& a = v_[i];
+    const Vec2& b = v_[(i + 1) % v_.size()];
+    if (p.x() < std::min(a.x(), b.x()) - slack || p.x() > std::max(a.x(), b.x()) + slack ||
+        p.y() < std::min(a.y(), b.y()) - slack || p.y() > std::max(a.y(), b.y()) + slack)
+      continue;
+    if (PointSegmentDistance(p, a, b) <= 1e-12) return true;
+  }
+  return false;
 }
 
 double Polygon::BoundaryDistance(const Vec2& p) const {
