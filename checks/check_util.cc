@@ -174,7 +174,7 @@ PathEnd CombinedEnd(const std::vector<Selector>& sels, const CheckContext& ctx, 
 
 PathEnd ReachOrigin(const Constraint& c, const CheckContext& ctx, double width) {
   if (c.HasSel("from")) return CombinedEnd(c.Sel("from"), ctx, width);
-  const Opening* door = ctx.room.EntryDoor();
+  const Opening* door = ctx.room.Entry();
   if (!door) return {};
   Selector s;
   s.kind = SelectorKind::kDoor;

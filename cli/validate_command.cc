@@ -32,7 +32,8 @@ void PrintSummary(const Inputs& in, std::ostream& out) {
   for (const auto& o : room.openings) {
     out << " " << o.name << " (" << (o.kind == OpeningKind::kDoor ? "door" : o.kind == OpeningKind::kWindow ? "window" : "opening")
         << " on " << room.walls[o.wall].name << ", " << Fmt(o.width) << " m";
-    if (o.kind == OpeningKind::kDoor) out << ", swing " << ToString(o.swing) << ", hinge " << ToString(o.hinge) << (o.main ? ", main" : "");
+    if (o.kind == OpeningKind::kDoor) out << ", swing " << ToString(o.swing) << ", hinge " << ToString(o.hinge);
+    if (o.main) out << ", main entry";
     if (o.kind == OpeningKind::kWindow) out << ", sill " << Fmt(o.sill());
     out << ")";
   }

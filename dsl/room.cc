@@ -97,11 +97,15 @@ const Opening* RoomModel::FindOpening(const std::string& name) const {
   return nullptr;
 }
 
-const Opening* RoomModel::EntryDoor() const {
-  const Opening* door = nullptr;
+const Opening* RoomModel::Entry() const {
+  auto passage = [](const Opening& o) { return o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kOpening; };
   for (const auto& o : openings)
-    if (o.kind == OpeningKind::kDoor && (!door || (o.main && !door->main))) door = &o;
-  return door;
+    if (passage(o) && o.main) return &o;
+  for (const auto& o : openings)
+    if (o.kind == OpeningKind::kDoor) return &o;
+  for (const auto& o : openings)
+    if (o.kind == OpeningKind::kOpening) return &o;
+  return nullptr;
 }
 
 Vec2 RoomModel::OpeningCenter(const Opening& o) const {
@@ -285,12 +289,11 @@ RoomModel BuildRoom(const Scene& scene, const std::string& file) {
       room.openings.push_back(o);
     }
   }
-  // Without an explicit main door, the first door is the entry.
-  bool any_main = false;
-  for (const auto& o : room.openings) any_main = any_main || o.main;
-  if (!any_main)
-    for (auto& o : room.openings)
-      if (o.kind == OpeningKind::kDoor) { o.main = true; break; }
+  // Without an explicit main door or open threshold (a window cannot be
+  // one), the first door is the entry; with no door, the first threshold.
+  for (auto& o : room.openings)
+    if (o.kind == OpeningKind::kWindow) o.main = false;
+  if (const Opening* entry = room.Entry()) room.openings[size_t(entry - room.openings.data())].main = true;
 
   for (size_t i = 0; i < scene.structure.size(); ++i) {
     const auto& e = scene.structure[i];

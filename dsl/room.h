@@ -53,9 +53,9 @@ struct RoomModel {
   std::string shape;  // "rectangle", "L-shape", "polygon"
 
   const Opening* FindOpening(const std::string& name) const;
-  // The door people come in by: the one marked main, else the first door;
-  // null when the room has none.
-  const Opening* EntryDoor() const;
+  // The way people come in: the door or open threshold marked main, else
+  // the first door, else the first threshold; null when the room has none.
+  const Opening* Entry() const;
   // Geometry of an opening on the floor plane.
   Vec2 OpeningCenter(const Opening& o) const;                 // on the inner face
   Vec2 OpeningJamb(const Opening& o, bool plus_u) const;      // inner-face jamb point

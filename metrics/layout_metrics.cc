@@ -89,7 +89,7 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
   m.free_area_m2 = free_cells * grid.cell_area();
   int standable = grid.StandableCount(r);
   m.standable_area_m2 = standable * grid.cell_area();
-  const Opening* entry = room.EntryDoor();
+  const Opening* entry = room.Entry();
   std::vector<uint8_t> reached;
   if (entry) {
     m.entry = entry->name;
@@ -149,7 +149,7 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
   if (m.access.empty() || !opt.widths) m.min_access_width_m = 0;
   if (entry)
     for (const auto& o : room.openings)
-      if (o.kind == OpeningKind::kDoor && &o != entry && !ctx.Clearance().Connected(from, DoorEnd(ctx, o, opt.agent_width), opt.agent_width))
+      if (o.kind != OpeningKind::kWindow && &o != entry && !ctx.Clearance().Connected(from, DoorEnd(ctx, o, opt.agent_width), opt.agent_width))
         m.doors_unreachable.push_back(o.name);
   return m;
 }

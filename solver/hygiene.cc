@@ -29,7 +29,7 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
   if (!allow.empty()) constraints[0]["allow"] = allow;
   // Every other door and open threshold reachable from the entry (the
   // main door, else the first), with the items.
-  const Opening* entry = room.EntryDoor();
+  const Opening* entry = room.Entry();
   for (const auto& o : room.openings)
     if (entry && &o != entry && (o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kOpening))
       constraints.push_back({{"id", "hygiene-door-" + o.name}, {"criterion", "E1"}, {"tier", 2},

@@ -232,6 +232,31 @@ TEST(RoomOpenings, FirstDoorIsMainWithoutAnExplicitOne) {
   EXPECT_EQ(room.walls[room.FindOpening("door_b")->wall].name, "wall_e");
 }
 
+// docs/format.md §3.4: an open threshold marked main is the entry (over the
+// first door); main on a window is ignored; with no door, the first
+// threshold is the entry.
+TEST(RoomOpenings, EntryIsTheMarkedDoorOrThreshold) {
+  Json rs = f2s_test::RectRoomStructure(4.0, 3.0, 0.1);
+  rs.push_back({{"name", "door_a"}, {"location", {-1.0, 1.05, 1.55}}, {"dimensions", {0.8, 2.1, 0.05}}, {"facing", 0}});
+  rs.push_back({{"name", "hall"}, {"type", "opening"}, {"main", true}, {"location", {2.05, 1.05, 0.5}},
+                {"dimensions", {1.0, 2.1, 0.05}}, {"facing", 270}});
+  RoomModel room = Build(f2s_test::SceneJson(rs));
+  ASSERT_NE(room.Entry(), nullptr);
+  EXPECT_EQ(room.Entry()->name, "hall");
+  EXPECT_FALSE(room.FindOpening("door_a")->main);
+
+  Json ws = f2s_test::RectRoomStructure(4.0, 3.0, 0.1);
+  ws.push_back({{"name", "win"}, {"type", "window"}, {"main", true}, {"location", {1.0, 1.5, -1.55}},
+                {"dimensions", {1.0, 1.0, 0.05}}, {"facing", 180}});
+  ws.push_back({{"name", "arch"}, {"type", "opening"}, {"location", {2.05, 1.05, 0.5}},
+                {"dimensions", {1.0, 2.1, 0.05}}, {"facing", 270}});
+  RoomModel open = Build(f2s_test::SceneJson(ws));
+  ASSERT_NE(open.Entry(), nullptr);
+  EXPECT_EQ(open.Entry()->name, "arch");
+  EXPECT_TRUE(open.FindOpening("arch")->main);
+  EXPECT_FALSE(open.FindOpening("win")->main);
+}
+
 TEST(RoomWalls, NearestWallAndAxes) {
   RoomModel room = Build(f2s_test::SceneJson(f2s_test::RectRoomStructure(4.0, 3.0, 0.2)));
   double d = 0;
