@@ -29,6 +29,17 @@ void PlaceItem(Scene* scene, int i, double x, double z, double facing) {
   }
 }
 
+void LiftItem(Scene* scene, int i, double dy) {
+  Item& it = scene->furniture[i];
+  it.location.y() += dy;
+  for (auto& [mode, p] : it.poses) p.location.y() += dy;
+  for (size_t k = 0; k < scene->furniture.size(); ++k) {
+    const Item& child = scene->furniture[k];
+    if (child.placement.kind == PlacementKind::kOn && child.placement.parent == it.name && int(k) != i)
+      LiftItem(scene, int(k), dy);
+  }
+}
+
 bool Fits(const Scene& scene, const RoomModel& room, int i, const Vec2& p, double facing, double margin, int ignore) {
   return FitsIgnoring(scene, room, i, p, facing, margin, ignore < 0 ? std::vector<int>{} : std::vector<int>{ignore});
 }

@@ -21,6 +21,8 @@ inline int UniformInt(std::mt19937* rng, int n) { return int((*rng)() % uint32_t
 // Moves item i of `scene` to (x, z, facing); its per-mode poses shift with
 // it and its on: children ride along rigidly.
 void PlaceItem(Scene* scene, int i, double x, double z, double facing);
+// Raises (dy > 0) or lowers item i, its per-mode poses and its on: children.
+void LiftItem(Scene* scene, int i, double dy);
 
 // Does item i fit at (p, facing) without leaving the floor or touching
 // another floor obstacle, `margin` kept? Items in `ignore` (indices) do not

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "geometry/sat.h"
 #include "solver/move_util.h"
@@ -395,6 +397,39 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       }
       if (names.empty()) continue;
       m.description = "hang " + names + " (solid wall, " + r.id + ")";
+      done = true;
+    } else if (c->kind == "reach" && r.data.contains("items")) {
+      // Heights are not solver variables: hang every wall item out of reach
+      // (or carrying an on: item out of reach) back within it, as far as
+      // its height allows, kept between the floor and the ceiling.
+      const double low = r.data["reach_low_m"].get<double>(), high = r.data["reach_high_m"].get<double>();
+      const std::string range = c->Str("range", "top");
+      std::string names;
+      std::set<int> lifted;
+      for (const auto& part : r.data["items"]) {
+        int i = scene.ItemIndex(part["item"].get<std::string>());
+        if (i < 0) continue;
+        int root = i;
+        while (m.scene.furniture[root].placement.kind == PlacementKind::kOn) {
+          int up = m.scene.ItemIndex(m.scene.furniture[root].placement.parent);
+          if (up < 0 || up == root) break;
+          root = up;
+        }
+        const Item& R = m.scene.furniture[root];
+        if (R.fixed || R.placement.kind != PlacementKind::kWall || lifted.count(root)) continue;
+        double bottom = part["bottom_m"].get<double>(), top = part["top_m"].get<double>();
+        double dy = 0;
+        if ((range == "top" || range == "both") && top > high) dy = high - 0.01 - top;
+        if ((range == "bottom" || range == "both") && bottom + dy < low) dy = low + 0.01 - bottom;
+        // Never through the floor or the ceiling (the root's own extent).
+        dy = std::clamp(dy, -R.bottom(), room.ceiling_height - R.top());
+        if (std::fabs(dy) < 1e-4) continue;
+        LiftItem(&m.scene, root, dy);
+        lifted.insert(root);
+        names += (names.empty() ? "" : ", ") + R.name + (dy > 0 ? " up " : " down ") + std::to_string(int(std::lround(std::fabs(dy) * 100))) + " cm";
+      }
+      if (names.empty()) continue;
+      m.description = "hang " + names + " (" + r.id + ")";
       done = true;
     } else if (c->kind == "door_approach_clear" && !who.empty() && UniformInt(rng, 3) != 0) {
       // Push an intruder straight out of the approach box it sits in.

@@ -8,7 +8,8 @@
 // (a seat pulled straight back from what it faces), a blocker at a
 // `reachable` bottleneck pushed away from it, an item pushed out of a door's
 // approach box, a wall item over a window or door hung on a solid stretch of
-// wall. Ceres alone cannot make
+// wall, a wall item out of reach hung lower (heights are not solver
+// variables). Ceres alone cannot make
 // these: the partner is often behind other furniture, and the overlap
 // barrier holds the item on the wrong side.
 #include <random>

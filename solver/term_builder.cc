@@ -7,6 +7,7 @@
 #include "checks/check_util.h"
 #include "checks/checks.h"
 #include "checks/layout.h"
+#include "costs/balance_cost.h"
 #include "costs/containment_cost.h"
 #include "costs/overlap_costs.h"
 #include "costs/relation_costs.h"
@@ -526,6 +527,27 @@ struct Builder {
         if (poses->RootOf(i) == i) Add(BoxPolygonOverlapCost::Create(Shape(i), BoxPolygon(far), 0.005), {Slot(i)});
     }
   }
+  // One term over every target's block (the centroid is shared); items on
+  // one block (an on: item and its parent) count separately, as in the check.
+  void VisualBalance() {
+    std::vector<int> slots;
+    std::vector<VisualBalanceCost::Part> parts;
+    for (int i : TargetItems(*con, "targets", *ctx, "floor")) {
+      if (Shape(i).hw * Shape(i).hd <= 0) continue;
+      int s = Slot(i);
+      auto at = std::find(slots.begin(), slots.end(), s);
+      parts.push_back({int(at - slots.begin()), Shape(i)});
+      if (at == slots.end()) slots.push_back(s);
+    }
+    if (parts.empty()) return;
+    Vec2 lo, hi;
+    room.floor.BoundingBox(&lo, &hi);
+    // Aimed a tenth inside the limit: a hinge reaching 0 exactly on it
+    // would leave the check failing by rounding.
+    Add(VisualBalanceCost::Create(parts, int(slots.size()), room.floor.Centroid(), 0.5 * (hi - lo),
+                                  0.9 * con->Num("max_offset_ratio")),
+        slots);
+  }
   void Sightline() {
     if (!con->Flag("clear")) return;
     Vec2 a, b;
@@ -575,7 +597,9 @@ struct Builder {
     else if (k == "acoustic_separation") Acoustic();
     else if (k == "heat_clearance") Heat();
     else if (k == "sightline") Sightline();
-    // size_ratio, body_fit, reach, visual_balance: checked, not optimized.
+    else if (k == "visual_balance") VisualBalance();
+    // size_ratio, body_fit: checked, not optimized; reach: heights are not
+    // variables, its moves are discrete (solver/targeted_moves).
   }
 };
 

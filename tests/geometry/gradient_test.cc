@@ -16,6 +16,7 @@
 #include <ceres/gradient_checker.h>
 #include <memory>
 
+#include "costs/balance_cost.h"
 #include "geometry/distance.h"
 #include "geometry/sat.h"
 
@@ -137,6 +138,43 @@ TEST(GradientCheck, PointBoxSignedDistance) {
     // A distance field: unit gradient in the point.
     EXPECT_NEAR(results.jacobians[0].norm(), 1.0, 1e-9);
   }
+}
+
+// The balance term over three blocks, one carrying two footprints (an offset
+// one, as an on: item rides its parent), off centre in both axes so both
+// hinges are active: Jacobians against central differences, and the
+// residuals against the check's formula.
+TEST(GradientCheck, VisualBalance) {
+  std::vector<VisualBalanceCost::Part> parts = {
+      {0, {0.8, 0.5, 0.0, 0.0, 0.0}}, {1, {0.3, 0.3, 0.0, 0.0, 0.0}}, {1, {0.2, 0.1, 0.1, -0.25, 0.3}},
+      {2, {1.0, 0.45, 0.0, 0.0, 0.0}}};
+  const Vec2 centre(0.1, -0.2), half(2.0, 1.6);
+  const double ratio = 0.1;
+  std::unique_ptr<ceres::CostFunction> cost(VisualBalanceCost::Create(parts, 3, centre, half, ratio));
+  std::array<double, 3> a{1.2, 0.9, 0.4}, b{1.5, -0.1, 1.2}, c{0.6, 0.8, -0.3};
+  ceres::NumericDiffOptions options;
+  options.ridders_relative_initial_step_size = 1e-4;
+  const std::vector<const ceres::Manifold*>* manifolds = nullptr;
+  ceres::GradientChecker checker(cost.get(), manifolds, options);
+  ceres::GradientChecker::ProbeResults results;
+  const double* params[3] = {a.data(), b.data(), c.data()};
+  EXPECT_TRUE(checker.Probe(params, 1e-6, &results)) << results.error_log;
+  // The check's formula: area-weighted centroid of the footprint centres.
+  const std::array<double, 3>* blocks[3] = {&a, &b, &c};
+  double area = 0;
+  Vec2 m = Vec2::Zero();
+  for (const auto& p : parts) {
+    Box2<double> box = MakeBox(blocks[p.block]->data(), p.shape);
+    area += box.Area();
+    m += box.Area() * box.pose.center();
+  }
+  Vec2 d = m / area - centre;
+  EXPECT_NEAR(results.residuals[0], std::fabs(d.x()) / half.x() - ratio, 1e-12);
+  EXPECT_NEAR(results.residuals[1], std::fabs(d.y()) / half.y() - ratio, 1e-12);
+  EXPECT_GT(results.residuals[0], 0.05);
+  EXPECT_GT(results.residuals[1], 0.05);
+  // The offset footprint makes the centroid depend on its block's yaw.
+  EXPECT_GT(std::fabs(results.jacobians[1](0, 2)) + std::fabs(results.jacobians[1](1, 2)), 1e-4);
 }
 
 }  // namespace

@@ -272,6 +272,86 @@ TEST(Solver, ReachabilityOpensTheWayToABoxedInShelf) {
   EXPECT_TRUE(reach(r.after).pass()) << reach(r.after).detail;
 }
 
+CheckResult ResultOf(const Evaluation& e, const std::string& id) {
+  for (const auto& r : e.results)
+    if (r.id == id) return r;
+  return CheckResult{};
+}
+
+TEST(Solver, VisualBalanceIsOptimized) {
+  // Four cabinets crowded into the west third of a 6 x 4 m room: their
+  // centroid is 0.6 of the half width off centre, and only the balance
+  // term (nothing else asks) brings it within 0.2.
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "balance"}, {"criterion", "S5"}, {"kind", "visual_balance"}, {"max_offset_ratio", 0.2}});
+  Case c = MakeCase(6.0, 4.0,
+                    {{"cab_a", -2.2, -1.0, 1.0, 0.5, 90}, {"cab_b", -1.6, 0.0, 1.0, 0.5, 90},
+                     {"cab_c", -2.2, 1.0, 1.0, 0.5, 90}, {"cab_d", -1.0, -1.2, 1.0, 0.5, 180}},
+                    cons);
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(before.t1_all_pass());
+  ASSERT_TRUE(ResultOf(before, "balance").fail()) << ResultOf(before, "balance").detail;
+  SolveOptions opt;
+  opt.time_limit_s = 10;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(ResultOf(r.after, "balance").pass()) << ResultOf(r.after, "balance").detail;
+  // Ceres did it, in the T5 stage, before any discrete move (which could
+  // also relocate a cabinet).
+  bool staged = false;
+  for (const auto& t : r.tiers)
+    if (t.tier == 5) {
+      staged = true;
+      EXPECT_EQ(t.failures_after[5], 0);
+    }
+  EXPECT_TRUE(staged);
+}
+
+TEST(Solver, AWallShelfOutOfReachIsHungLower) {
+  // A wall shelf (with a box on it) whose top is 2.1 m, above an adult's
+  // 1.83 m reach: heights are no solver variable, the aimed move lowers the
+  // shelf and what stands on it, and the solve keeps it.
+  const double W = 4.0, D = 3.5;
+  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
+                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {0.0, 1.05, D / 2 + 0.05}},
+                {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
+  Json furniture = Json::array(
+      {{{"name", "shelf"}, {"orientation", "directional"}, {"location", {-0.5, 1.9, -D / 2 + 0.15}},
+        {"dimensions", {1.0, 0.4, 0.3}}, {"facing", 180}, {"placement", "wall"}},
+       {{"name", "box"}, {"orientation", "symmetric"}, {"location", {-0.5, 2.15, -D / 2 + 0.15}},
+        {"dimensions", {0.3, 0.1, 0.2}}, {"facing", 180}, {"placement", "on:shelf"}}});
+  Scene scene = SceneFromJson({{"room_structure", rs}, {"furniture", furniture}}, "test.scene.json");
+  RoomModel room = BuildRoom(scene, "test.scene.json");
+  ConstraintSet set = ParseConstraints(
+      {{"format", "function2scene/constraints@1"},
+       {"personas", Json::array({{{"id", "owner"}}})},
+       {"constraints", Json::array({{{"id", "flush"}, {"criterion", "S2"}, {"kind", "supported"}},
+                                    {{"id", "reach"}, {"criterion", "E3"}, {"kind", "reach"}, {"targets", "shelf"}}})}},
+      "test.constraints.json");
+  BindToScene(set, scene);
+  Evaluation before = Evaluate(scene, room, set);
+  ASSERT_TRUE(before.t1_all_pass());
+  const CheckResult out_of_reach = ResultOf(before, "reach");
+  ASSERT_TRUE(out_of_reach.fail()) << out_of_reach.detail;
+  const double high = out_of_reach.data["reach_high_m"].get<double>();
+  ASSERT_LT(high, 2.0);
+  std::mt19937 rng(1);
+  auto moves = ProposeTargetedMoves(scene, room, set, before, out_of_reach.tier, &rng, 2);
+  ASSERT_FALSE(moves.empty());
+  const Scene& lowered = moves[0].scene;
+  EXPECT_EQ(moves[0].description.rfind("hang shelf down", 0), 0u) << moves[0].description;
+  EXPECT_NEAR(lowered.furniture[0].top(), high - 0.01, 1e-9);
+  // The box rides down with its shelf, resting on it as before.
+  EXPECT_NEAR(lowered.furniture[1].bottom(), lowered.furniture[0].top(), 1e-9);
+  EXPECT_TRUE(ResultOf(Evaluate(lowered, room, set), "reach").pass());
+  SolveOptions opt;
+  opt.time_limit_s = 5;
+  SolveResult r = SolveLayout(scene, room, set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(ResultOf(r.after, "reach").pass()) << ResultOf(r.after, "reach").detail;
+}
+
 TEST(Solver, NavigabilityOpensOrClosesAPocketBehindASofa) {
   // A sofa 0.8 m off the north wall, a cabinet closing the strip behind it
   // at its west end, the east wall at the other: a disc's centre fits in
