@@ -3,6 +3,7 @@
 // pass or fail, the margin and the offending items, for one constraint in
 // one mode. The same record feeds reports, the repair loop and the solver's
 // acceptance test.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,20 @@ struct CheckResult {
   // lexicographic score (reachable: one per unreachable item); reports
   // count every result once. Not written to reports.
   int failure_units = 1;
+  // Kinds over several targets (facing, near, aligned, cluster_coherent):
+  // the excess summed over every target that misses, in the margin's unit.
+  // It is the violation the solver compares, so a candidate that mends one
+  // of five chairs facing away is progress although the worst one still
+  // fails. Negative: unset, the violation is the worst target's. Not
+  // written to reports.
+  double total_excess = -1;
 
   bool pass() const { return status == CheckStatus::kPass; }
   bool fail() const { return status == CheckStatus::kFail; }
-  double violation() const { return status == CheckStatus::kFail ? std::max(0.0, -margin) : 0.0; }
+  double violation() const {
+    if (status != CheckStatus::kFail) return 0.0;
+    return std::max({0.0, -margin, total_excess});
+  }
 };
 
 Json ToJson(const CheckResult& r);

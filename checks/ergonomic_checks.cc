@@ -112,7 +112,16 @@ CheckResult CheckViewing(const Constraint& c, const CheckContext& ctx) {
     if (m < worst_margin) { worst_margin = m; worst_dist = dist; worst_angle = off; }
   }
   FinishWithin(&r, worst_dist, lo, hi);
-  if (worst_angle > max_angle + 1e-6) r.status = CheckStatus::kFail;
+  if (worst_angle > max_angle + 1e-6) {
+    // The distance fine and the angle not: the angle is what is reported
+    // against its bound (a table row "2.81 in [2.0, 3.6]" that fails reads
+    // as a mistake).
+    if (r.pass()) {
+      FinishAtMost(&r, worst_angle, max_angle, 1e-6);
+      r.unit = "deg";
+    }
+    r.status = CheckStatus::kFail;
+  }
   r.margin = worst_margin;
   r.data = {{"distance_m", worst_dist}, {"off_axis_deg", worst_angle}};
   r.detail = "viewing distance " + Fmt(worst_dist, 2) + " m, off-axis " + Fmt(worst_angle, 1) + " deg";

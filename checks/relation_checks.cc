@@ -48,7 +48,7 @@ CheckResult CheckNear(const Constraint& c, const CheckContext& ctx) {
   std::vector<std::string> an, bn;
   auto as = Shapes(c, "a", ctx, &an), bs = Shapes(c, "b", ctx, &bn);
   double lo = c.Num("min_m"), hi = c.Num("max_m");
-  double worst_margin = 1e9, worst = 0;
+  double worst_margin = 1e9, worst = 0, excess = 0;
   for (size_t x = 0; x < as.size(); ++x) {
     double d = 1e9;
     for (size_t y = 0; y < bs.size(); ++y)
@@ -56,9 +56,11 @@ CheckResult CheckNear(const Constraint& c, const CheckContext& ctx) {
     if (d == 1e9) continue;
     double m = std::min(d - lo, hi - d);
     if (m < -kContactTolerance) AddOffender(&r, an[x]);
+    excess += std::max(0.0, -m);
     if (m < worst_margin) { worst_margin = m; worst = d; }
   }
   FinishWithin(&r, worst, lo, hi);
+  r.total_excess = excess;
   r.detail = "edge distance " + Fmt(worst) + " m, wanted [" + Fmt(lo) + ", " + Fmt(hi) + "]";
   return r;
 }
@@ -80,15 +82,17 @@ CheckResult CheckFacing(const Constraint& c, const CheckContext& ctx) {
     return r;
   }
   target /= n;
-  double worst = 0;
+  double worst = 0, excess = 0;
   for (int i : as) {
     double err = FacingError(i, target, ctx);
     if (err > c.Num("angle_deg")) AddOffender(&r, ctx.Name(i));
+    excess += std::max(0.0, err - c.Num("angle_deg"));
     worst = std::max(worst, err);
   }
   FinishAtMost(&r, worst, c.Num("angle_deg"), 1e-6);
   r.unit = "deg";
   r.margin = DegToRad(r.margin);
+  r.total_excess = DegToRad(excess);
   r.detail = "largest facing error " + Fmt(worst, 1) + " deg";
   return r;
 }
@@ -97,7 +101,7 @@ CheckResult CheckAligned(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   auto as = TargetItems(c, "a", ctx, ""), bs = TargetItems(c, "b", ctx, "");
   std::string rel = c.Str("relation", "parallel");
-  double worst = 0;
+  double worst = 0, excess = 0;
   for (int i : as)
     for (int j : bs) {
       if (i == j) continue;
@@ -105,11 +109,13 @@ CheckResult CheckAligned(const Constraint& c, const CheckContext& ctx) {
       double p = std::min(d, 180.0 - d);                                                // [0, 90] from parallel
       double err = rel == "parallel" ? p : rel == "perpendicular" ? 90.0 - p : std::min(p, 90.0 - p);
       if (err > c.Num("angle_deg")) { AddOffender(&r, ctx.Name(i)); AddOffender(&r, ctx.Name(j)); }
+      excess += std::max(0.0, err - c.Num("angle_deg"));
       worst = std::max(worst, err);
     }
   FinishAtMost(&r, worst, c.Num("angle_deg"), 1e-6);
   r.unit = "deg";
   r.margin = DegToRad(r.margin);
+  r.total_excess = DegToRad(excess);
   r.detail = rel + " error " + Fmt(worst, 1) + " deg";
   return r;
 }
@@ -120,7 +126,7 @@ CheckResult CheckClusterCoherent(const Constraint& c, const CheckContext& ctx) {
   auto items = ClusterItems(*cl, ctx.scene);
   int anchor = ctx.scene.ItemIndex(cl->anchor);
   double radius = c.Num("radius_m");
-  double worst = 0;
+  double worst = 0, excess = 0;
   auto anchor_poly = ctx.Footprint(anchor);
   Vec2 ac = ctx.layout.items[anchor].box.pose.center();
   Json intruders = Json::array();
@@ -128,6 +134,7 @@ CheckResult CheckClusterCoherent(const Constraint& c, const CheckContext& ctx) {
     if (i == anchor) continue;
     double d = ShapeDistance(ctx.Footprint(i), anchor_poly);
     if (d > radius + kContactTolerance) AddOffender(&r, ctx.Name(i));
+    excess += std::max(0.0, d - radius);
     worst = std::max(worst, d);
     // A foreign obstacle on the segment between anchor and member.
     Vec2 mc = ctx.layout.items[i].box.pose.center();
@@ -140,9 +147,11 @@ CheckResult CheckClusterCoherent(const Constraint& c, const CheckContext& ctx) {
     }
   }
   FinishAtMost(&r, worst, radius);
+  r.total_excess = excess;
   if (!intruders.empty()) {
     r.status = CheckStatus::kFail;
     r.margin = std::min(r.margin, -0.05);
+    r.total_excess += 0.05 * double(intruders.size());
     r.data["intruders"] = intruders;
   }
   r.detail = "farthest member " + Fmt(worst) + " m from " + cl->anchor + (intruders.empty() ? "" : "; foreign items between members");

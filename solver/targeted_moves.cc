@@ -6,7 +6,9 @@
 #include <set>
 #include <string>
 
+#include "geometry/distance.h"
 #include "geometry/sat.h"
+#include "solver/group_moves.h"
 #include "solver/move_util.h"
 
 namespace f2s {
@@ -16,6 +18,21 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The first item a selector list names (items only), or -1.
+// The room axis (any wall's facing, or a quarter turn of it) nearest the
+// bearing f; f itself in a room without walls.
+double NearestRoomAxisBearing(const RoomModel& room, double f) {
+  double best = f, off = 1e9;
+  for (const auto& w : room.walls)
+    for (int q = 0; q < 4; ++q) {
+      double axis = NormalizeBearing(w.facing + 90.0 * q);
+      if (AngleDiffDeg(axis, f) < off) {
+        off = AngleDiffDeg(axis, f);
+        best = axis;
+      }
+    }
+  return best;
+}
+
 int FirstItem(const Scene& scene, const Constraint& c, const std::string& key) {
   if (!c.HasSel(key)) return -1;
   for (const auto& s : c.Sel(key))
@@ -109,6 +126,67 @@ Vec2 Centroid(const std::vector<Vec2>& p) {
   return c / double(std::max<size_t>(1, p.size()));
 }
 
+// Sets item a in front of b, turned to face it: on b's front axis, or slid
+// across it as far as the facing bound allows (0.7 of it) when a does not
+// fit on the axis; at the middle of a `viewing` range between them, else at
+// its present distance (at least clear of b, at most 4 m), drawn in 0.25 m
+// at a time until a stands on the floor. The members of the cluster a
+// anchors that stand beside it (within 0.6 m: its coffee table, its rug)
+// come along rigidly where they land on the floor; b and what stands by b
+// (a screen's console) never. Overlaps are the next solve's; false when a
+// fits nowhere.
+bool SetInFrontOf(Scene* scene, const RoomModel& room, const ConstraintSet& set, const Constraint& facing_c, int a,
+                  int b, int b_item) {
+  const Item& A = scene->furniture[a];
+  const Item& B = scene->furniture[b];
+  if (A.fixed || A.placement.kind != PlacementKind::kFloor) return false;
+  std::vector<int> group = {a};
+  const std::vector<Vec2> fa = Footprint(A), fb = Footprint(B);
+  for (const auto& cl : set.clusters)
+    if (scene->ItemIndex(cl.anchor) == a) {
+      for (int i : ClusterGroup(*scene, cl)) {
+        std::vector<Vec2> fi = Footprint(scene->furniture[i]);
+        if (i != a && i != b && ConvexConvexDistance(fi, fa) <= 0.6 && ConvexConvexDistance(fi, fb) > 0.5)
+          group.push_back(i);
+      }
+      break;
+    }
+  auto on_floor = [&](const Item& it) {
+    for (const auto& q : Footprint(it))
+      if (!room.floor.Contains(q)) return false;
+    return true;
+  };
+  Pose2<double> pb = PoseFromFacing(B.location.x(), B.location.z(), B.facing);
+  const double clear = 0.5 * B.dimensions.z() + 0.5 * A.dimensions.z() + 0.3;
+  double d = (Vec2(A.location.x(), A.location.z()) - pb.center()).norm();
+  for (const auto& c : set.constraints)
+    if (c.kind == "viewing" && Names(c, "viewer", A.name) &&
+        (Names(c, "screen", scene->furniture[b_item].name) || Names(c, "screen", B.name)))
+      d = 0.5 * (c.Num("min_m") + c.Num("max_m"));
+  d = std::clamp(d, clear, std::max(clear, 4.0));
+  const double slide = std::tan(DegToRad(0.7 * facing_c.Num("angle_deg")));
+  for (; d >= clear - 1e-9; d -= 0.25)
+    for (double s : {0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 1.0, -1.0}) {
+      if (std::fabs(s) > slide * d + 1e-9) continue;
+      Vec2 p = pb.center() + d * pb.front() + s * pb.right();
+      double f = DirToBearing(pb.center() - p);
+      double axis = NearestRoomAxisBearing(room, f);
+      if (AngleDiffDeg(axis, f) <= 0.7 * facing_c.Num("angle_deg")) f = axis;
+      Scene trial = *scene;
+      PlaceGroup(&trial, group, p.x(), p.y(), f);
+      if (!on_floor(trial.furniture[a])) continue;
+      // Members that would land off the floor stay where they were.
+      for (size_t k = 1; k < group.size(); ++k)
+        if (!on_floor(trial.furniture[group[k]])) {
+          const Item& was = scene->furniture[group[k]];
+          PlaceItem(&trial, group[k], was.location.x(), was.location.z(), was.facing);
+        }
+      *scene = std::move(trial);
+      return true;
+    }
+  return false;
+}
+
 // Where on wall `wi` wall item i can hang clear of every opening at its
 // heights, of the wall's ends and of the other wall items at its heights
 // (2 cm kept): the centre position u along the wall nearest `prefer`.
@@ -195,16 +273,32 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
         b = FirstItem(scene, *c, "b");
       }
       if (b < 0) continue;
+      const int b_item = b;
       b = RootItem(scene, b);
       who.erase(std::remove(who.begin(), who.end(), b), who.end());
       if (who.empty()) continue;
       const std::string& bn = scene.furniture[b].name;
-      if (c->kind == "facing" && UniformInt(rng, 2) == 0) {
+      const bool b_has_front = scene.furniture[b].orientation == Orientation::kDirectional;
+      if (c->kind == "facing" && b_has_front && UniformInt(rng, 3) == 0) {
+        // Set one offender in front of b, turned to it, with the cluster it
+        // anchors (a sofa with its coffee table): a sofa turned where it
+        // stands faces the screen from beside it, and its table and its
+        // walkways are left behind.
+        int a = who[UniformInt(rng, int(who.size()))];
+        if (!SetInFrontOf(&m.scene, room, set, *c, a, b, b_item)) continue;
+        m.description = "set " + scene.furniture[a].name + " in front of " + bn + " (" + r.id + ")";
+        done = true;
+      } else if (c->kind == "facing" && UniformInt(rng, 2) == 0) {
         // Turn one offender to face b where it stands.
         int a = who[UniformInt(rng, int(who.size()))];
         const Item& A = m.scene.furniture[a];
         const Item& B = m.scene.furniture[b];
         double f = DirToBearing(Vec2(B.location.x() - A.location.x(), B.location.z() - A.location.z()));
+        // Square to the room when that still faces b well inside the bound:
+        // an askew sofa wastes the floor around it and Ceres (which holds
+        // square items square) would not straighten it.
+        double axis = NearestRoomAxisBearing(room, f);
+        if (AngleDiffDeg(axis, f) <= 0.7 * c->Num("angle_deg")) f = axis;
         PlaceItem(&m.scene, a, A.location.x(), A.location.z(), f);
         m.description = "turn " + scene.furniture[a].name + " to face " + bn;
         done = true;

@@ -3,7 +3,8 @@
 // change that makes it pass outright and leaves the rest to the next Ceres
 // solve — a seat set beside its table and turned to it, a coffee table
 // brought to its sofa, an outlying cluster member put next to its anchor, an
-// item turned to face or align with its partner, an item that blocks a path
+// item turned to face or align with its partner or set in front of it (a
+// sofa before its screen, its coffee table carried along), an item that blocks a path
 // or a clearance zone moved to a free spot nearby, an overlapping pair parted
 // (a seat pulled straight back from what it faces), a blocker at a
 // `reachable` bottleneck pushed away from it, an item pushed out of a door's

@@ -258,7 +258,12 @@ TEST(Viewing, TooFarOrTooFarOffAxisFails) {
   EXPECT_NEAR(ok.data["off_axis_deg"].get<double>(), off, 1e-9);
   CheckResult side = CheckOne(TvScene(1.0, 0.2), Viewing(3.0, 20));
   EXPECT_TRUE(side.fail());
-  EXPECT_NEAR(side.measured, std::sqrt(5.0), 1e-9);  // the distance is fine; the angle fails
+  // The distance is fine, the angle fails: the angle is the measured value.
+  EXPECT_NEAR(side.measured, off, 1e-9);
+  EXPECT_EQ(side.unit, "deg");
+  EXPECT_EQ(side.relation, "<=");
+  EXPECT_NEAR(side.threshold, 20.0, 1e-12);
+  EXPECT_NEAR(side.data["distance_m"].get<double>(), std::sqrt(5.0), 1e-9);
   EXPECT_NEAR(side.margin, DegToRad(20 - off), 1e-9);
   EXPECT_THAT(side.offenders, ElementsAre("tv"));
 }

@@ -89,6 +89,50 @@ TEST(Facing, AxialUsesEitherEndAndSymmetricPasses) {
   EXPECT_TRUE(CheckOne(scene, K("facing", "S3", {{"a", "stool"}, {"b", "tv"}, {"angle_deg", 5}})).pass());
 }
 
+// Three chairs round a table at (0, 0), facing it or turned away: the
+// verdict and the margin follow the worst chair, the violation the solver
+// compares sums every chair's excess, so turning one of two away-facing
+// chairs back is progress.
+TEST(Facing, ViolationSumsTheExcessOfEveryTarget) {
+  auto chairs = [](double f_east, double f_west) {
+    return SceneJson(Room4(), Json::array({Floor("table", 0, 0, 0.8, 0.8, 0.75, 0),
+                                           Floor("chair_s", 0, 0.8, 0.45, 0.45, 0.9, 0),
+                                           Floor("chair_e", 0.8, 0, 0.45, 0.45, 0.9, f_east),
+                                           Floor("chair_w", -0.8, 0, 0.45, 0.45, 0.9, f_west)}));
+  };
+  Json c = K("facing", "S3", {{"a", Json::array({"chair_s", "chair_e", "chair_w"})}, {"b", "table"}, {"angle_deg", 15}});
+  // chair_e faces east (90) instead of west (270): 180 off; chair_w faces
+  // south (180) instead of east (90): 90 off.
+  CheckResult both = CheckOne(chairs(90, 180), c);
+  CheckResult one = CheckOne(chairs(270, 180), c);
+  EXPECT_TRUE(both.fail());
+  EXPECT_TRUE(one.fail());
+  EXPECT_NEAR(both.measured, 180.0, 1e-6);
+  EXPECT_NEAR(one.measured, 90.0, 1e-6);
+  EXPECT_NEAR(both.violation(), DegToRad((180 - 15) + (90 - 15)), 1e-9);
+  EXPECT_NEAR(one.violation(), DegToRad(90 - 15), 1e-9);
+  // The worst chair alone: the margin is the same -75 deg for a layout with
+  // chair_w off by 90 whether or not chair_e is mended; the violation differs.
+  CheckResult worst_w = CheckOne(chairs(270 + 30, 180), c);  // chair_e now 30 off
+  EXPECT_NEAR(worst_w.margin, one.margin, 1e-9);
+  EXPECT_NEAR(worst_w.violation(), DegToRad((30 - 15) + (90 - 15)), 1e-9);
+  EXPECT_GT(worst_w.violation(), one.violation());
+  EXPECT_TRUE(CheckOne(chairs(270, 90), c).pass());
+  EXPECT_EQ(CheckOne(chairs(270, 90), c).violation(), 0.0);
+}
+
+TEST(Near, ViolationSumsTheExcessOfEveryTarget) {
+  // Two chairs 0.25 and 0.45 m from the desk (x [-0.6, 0.6]; the second's
+  // x [1.05, 1.55]), wanted within 0.2: the margin is the farther one's,
+  // the violation both.
+  Json scene = SceneJson(Room4(), Json::array({Floor("desk", 0, -0.8, 1.2, 0.6, 0.75), Floor("chair", 0, 0, 0.5, 0.5, 0.9, 0),
+                                               Floor("chair_2", 1.3, -0.8, 0.5, 0.5, 0.9, 270)}));
+  CheckResult r = CheckOne(scene, K("near", "S3", {{"a", Json::array({"chair", "chair_2"})}, {"b", "desk"}, {"max_m", 0.2}}));
+  EXPECT_TRUE(r.fail());
+  EXPECT_NEAR(r.margin, -0.25, 1e-9);
+  EXPECT_NEAR(r.violation(), 0.05 + 0.25, 1e-9);
+}
+
 // -------------------------------------------------------------------- aligned
 
 Json TwoFacings(double fa, double fb) {

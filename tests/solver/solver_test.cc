@@ -71,6 +71,12 @@ Json BasicConstraints() {
   });
 }
 
+CheckResult ResultOf(const Evaluation& e, const std::string& id) {
+  for (const auto& r : e.results)
+    if (r.id == id) return r;
+  return CheckResult{};
+}
+
 TEST(Solver, FlawedDraftEndsWithT1Passing) {
   // Overlapping items, one partly outside, one in the door swing, and a
   // path from the door to the far item that the draft blocks.
@@ -176,6 +182,63 @@ TEST(Solver, AWallItemOverAWindowIsHungOnSolidWall) {
   EXPECT_GT(hung, 0);
 }
 
+// A sofa facing north with its coffee table in front and the wall TV on the
+// east wall: turning the sofa where it stands faces the screen from beside
+// it; the aimed move sets it in front of the screen at the middle of the
+// viewing range, square to the room, and carries the table along.
+TEST(Solver, ASofaIsSetInFrontOfItsScreenWithItsTable) {
+  const double W = 5.0, D = 4.0;
+  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
+                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {-1.5, 1.05, D / 2 + 0.05}},
+                {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
+  Json furniture = Json::array(
+      {{{"name", "tv"}, {"orientation", "directional"}, {"location", {W / 2 - 0.03, 1.2, -0.5}},
+        {"dimensions", {1.2, 0.7, 0.06}}, {"facing", 270}, {"placement", "wall"}, {"category", "screen"}},
+       {{"name", "sofa"}, {"orientation", "directional"}, {"location", {-1.0, 0.4, 1.2}},
+        {"dimensions", {2.0, 0.8, 0.9}}, {"facing", 0}, {"category", "sofa"}},
+       {{"name", "coffee_table"}, {"orientation", "axial"}, {"location", {-1.0, 0.2, 0.2}},
+        {"dimensions", {1.0, 0.4, 0.5}}, {"facing", 0}, {"category", "table"}}});
+  Scene scene = SceneFromJson({{"room_structure", rs}, {"furniture", furniture}}, "test.scene.json");
+  RoomModel room = BuildRoom(scene, "test.scene.json");
+  ConstraintSet set = ParseConstraints(
+      {{"format", "function2scene/constraints@1"},
+       {"clusters", Json::array({{{"id", "lounge"}, {"anchor", "sofa"}, {"members", Json::array({"coffee_table"})}}})},
+       {"constraints", Json::array({{{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"}},
+                                    {{"id", "face"}, {"criterion", "S3"}, {"kind", "facing"}, {"a", "sofa"}, {"b", "tv"},
+                                     {"angle_deg", 20}},
+                                    {{"id", "view"}, {"criterion", "S3"}, {"kind", "viewing"}, {"screen", "tv"},
+                                     {"viewer", "sofa"}, {"min_m", 1.8}, {"max_m", 3.0}, {"angle_deg", 30}}})}},
+      "test.constraints.json");
+  BindToScene(set, scene);
+  Evaluation before = Evaluate(scene, room, set);
+  ASSERT_TRUE(before.t1_all_pass());
+  ASSERT_TRUE(ResultOf(before, "face").fail()) << ResultOf(before, "face").detail;
+  const Item& sofa0 = scene.furniture[1];
+  const Item& table0 = scene.furniture[2];
+  const double gap0 = (Vec2(table0.location.x(), table0.location.z()) - Vec2(sofa0.location.x(), sofa0.location.z())).norm();
+  int set_in_front = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(seed);
+    for (const Move& m : ProposeTargetedMoves(scene, room, set, before, 2, &rng, 4)) {
+      if (m.description.rfind("set sofa in front of tv", 0) != 0) continue;
+      ++set_in_front;
+      const Item& sofa = m.scene.furniture[1];
+      const Item& table = m.scene.furniture[2];
+      EXPECT_NEAR(sofa.facing, 90.0, 1e-9);  // square to the room, toward the east wall
+      EXPECT_NEAR(sofa.location.x(), W / 2 - 0.03 - 2.4, 1e-9);  // the viewing range's middle
+      // The table came along, still in front of the sofa.
+      EXPECT_NEAR((Vec2(table.location.x(), table.location.z()) - Vec2(sofa.location.x(), sofa.location.z())).norm(), gap0, 1e-9);
+      EXPECT_GT(table.location.x(), sofa.location.x());
+      Evaluation after = Evaluate(m.scene, room, set);
+      EXPECT_TRUE(ResultOf(after, "face").pass()) << ResultOf(after, "face").detail;
+      EXPECT_TRUE(ResultOf(after, "view").pass()) << ResultOf(after, "view").detail;
+      EXPECT_TRUE(after.t1_all_pass());
+    }
+  }
+  EXPECT_GT(set_in_front, 0);
+}
+
 // A cluster moved as one keeps every member where it was relative to the
 // anchor (distance and relative bearing); a relocated or re-walled group
 // lands inside the floor touching nothing outside it.
@@ -270,12 +333,6 @@ TEST(Solver, ReachabilityOpensTheWayToABoxedInShelf) {
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
   EXPECT_TRUE(reach(r.after).pass()) << reach(r.after).detail;
-}
-
-CheckResult ResultOf(const Evaluation& e, const std::string& id) {
-  for (const auto& r : e.results)
-    if (r.id == id) return r;
-  return CheckResult{};
 }
 
 TEST(Solver, VisualBalanceIsOptimized) {
