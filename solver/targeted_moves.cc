@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The first item a selector list names (items only), or -1.
 // The room axis (any wall's facing, or a quarter turn of it) nearest the
 // bearing f; f itself in a room without walls.
 double NearestRoomAxisBearing(const RoomModel& room, double f) {
@@ -33,6 +32,7 @@ double NearestRoomAxisBearing(const RoomModel& room, double f) {
   return best;
 }
 
+// The first item a selector list names (items only), or -1.
 int FirstItem(const Scene& scene, const Constraint& c, const std::string& key) {
   if (!c.HasSel(key)) return -1;
   for (const auto& s : c.Sel(key))
@@ -280,10 +280,10 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       const std::string& bn = scene.furniture[b].name;
       const bool b_has_front = scene.furniture[b].orientation == Orientation::kDirectional;
       if (c->kind == "facing" && b_has_front && UniformInt(rng, 3) == 0) {
-        // Set one offender in front of b, turned to it, with the cluster it
-        // anchors (a sofa with its coffee table): a sofa turned where it
-        // stands faces the screen from beside it, and its table and its
-        // walkways are left behind.
+        // Set one offender in front of b, turned to it, with the members of
+        // its cluster beside it (a sofa with its coffee table): a sofa
+        // turned where it stands faces the screen from beside it, and its
+        // table and its walkways are left behind.
         int a = who[UniformInt(rng, int(who.size()))];
         if (!SetInFrontOf(&m.scene, room, set, *c, a, b, b_item)) continue;
         m.description = "set " + scene.furniture[a].name + " in front of " + bn + " (" + r.id + ")";
@@ -516,7 +516,9 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
         if ((range == "top" || range == "both") && top > high) dy = high - 0.01 - top;
         if ((range == "bottom" || range == "both") && bottom + dy < low) dy = low + 0.01 - bottom;
         // Never through the floor or the ceiling (the root's own extent).
-        dy = std::clamp(dy, -R.bottom(), room.ceiling_height - R.top());
+        const double down = -R.bottom(), up = room.ceiling_height - R.top();
+        if (down > up) continue;
+        dy = std::clamp(dy, down, up);
         if (std::fabs(dy) < 1e-4) continue;
         LiftItem(&m.scene, root, dy);
         lifted.insert(root);
