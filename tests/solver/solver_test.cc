@@ -43,10 +43,15 @@ Json Wall(const std::string& name, double x, double z, double len, double facing
   return {{"name", name}, {"location", {x, 1.25, z}}, {"dimensions", {len, 2.5, 0.1}}, {"facing", facing}};
 }
 
+// The four 0.1 m walls of a W x D room centred on the origin.
+Json RectWalls(double W, double D) {
+  return Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
+                      Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+}
+
 Case MakeCase(double W, double D, const std::vector<std::tuple<std::string, double, double, double, double, double>>& items,
               const Json& constraints, double door_x = 0.0) {
-  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
-                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  Json rs = RectWalls(W, D);
   rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {door_x, 1.05, D / 2 + 0.05}},
                 {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
   Json furniture = Json::array();
@@ -148,8 +153,7 @@ TEST(Solver, SquareItemsStaySquareThroughASqueeze) {
 // into the room, and the exact checks agree.
 TEST(Solver, AWallItemOverAWindowIsHungOnSolidWall) {
   const double W = 4.0, D = 3.5;
-  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
-                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  Json rs = RectWalls(W, D);
   rs.push_back({{"name", "window_n"}, {"type", "window"}, {"location", {0.3, 1.5, -D / 2 - 0.03}},
                 {"dimensions", {1.6, 1.2, 0.05}}, {"facing", 180}});
   rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {0.0, 1.05, D / 2 + 0.05}},
@@ -188,8 +192,7 @@ TEST(Solver, AWallItemOverAWindowIsHungOnSolidWall) {
 // viewing range, square to the room, and carries the table along.
 TEST(Solver, ASofaIsSetInFrontOfItsScreenWithItsTable) {
   const double W = 5.0, D = 4.0;
-  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
-                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  Json rs = RectWalls(W, D);
   rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {-1.5, 1.05, D / 2 + 0.05}},
                 {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
   Json furniture = Json::array(
@@ -369,8 +372,7 @@ TEST(Solver, AWallShelfOutOfReachIsHungLower) {
   // 1.83 m reach: heights are no solver variable, the aimed move lowers the
   // shelf and what stands on it, and the solve keeps it.
   const double W = 4.0, D = 3.5;
-  Json rs = Json::array({Wall("wall_n", 0, -D / 2 - 0.05, W + 0.2, 180), Wall("wall_e", W / 2 + 0.05, 0, D + 0.2, 270),
-                         Wall("wall_s", 0, D / 2 + 0.05, W + 0.2, 0), Wall("wall_w", -W / 2 - 0.05, 0, D + 0.2, 90)});
+  Json rs = RectWalls(W, D);
   rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {0.0, 1.05, D / 2 + 0.05}},
                 {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}, {"hinge", "left"}});
   Json furniture = Json::array(
