@@ -7,6 +7,7 @@
 // c_i the footprint centre hanging off its pose block (MakeBox), A_i its
 // area (constant), g the floor polygon's centroid, W x D its bounding box.
 // One term over every target's block: the centroid is shared.
+#include <ceres/autodiff_cost_function.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
 
 #include <vector>
@@ -59,6 +60,36 @@ class VisualBalanceCost {
   Vec2 centre_, half_;
   double ratio_;
   double total_ = 0;
+};
+
+// The same goal for a room of many items, without one residual over every
+// block (a dense normal matrix: at 200 items the T5 stage's Ceres time per
+// iteration grew 1.7x): the centroid's excess along one axis, measured on
+// the layout the terms are built from, is shared out over the movable
+// blocks in least-norm shares (delta_b = D w_b / sum w^2, w_b the block's
+// share of the area, D the centroid shift that brings it 0.9 ratio inside),
+// and each block is pulled one-sidedly toward its share:
+//   r_b = w_b / (H sqrt(sum w^2)) max(0, s (t_b - p_b[axis])),
+//   t_b = p_b0[axis] + delta_b,
+// s the sign of D, H the floor's half extent; the scale makes the pulls
+// together as strong as the one dense residual. Re-derived every pass, as
+// the paths are; with every pull met, the centroid has moved by D.
+class AxisPullCost {
+ public:
+  AxisPullCost(int axis, double target, double sign, double weight)
+      : axis_(axis), target_(target), sign_(sign), weight_(weight) {}
+  template <typename T>
+  bool operator()(const T* p, T* r) const {
+    r[0] = T(weight_) * Hinge(T(sign_) * (T(target_) - p[axis_]));
+    return true;
+  }
+  static ceres::CostFunction* Create(int axis, double target, double sign, double weight) {
+    return new ceres::AutoDiffCostFunction<AxisPullCost, 1, 3>(new AxisPullCost(axis, target, sign, weight));
+  }
+
+ private:
+  const int axis_;
+  const double target_, sign_, weight_;
 };
 
 }  // namespace f2s

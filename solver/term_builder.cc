@@ -528,25 +528,63 @@ struct Builder {
     }
   }
   // One term over every target's block (the centroid is shared); items on
-  // one block (an on: item and its parent) count separately, as in the check.
+  // one block (an on: item and its parent) count separately, as in the
+  // check. Past kDenseBalanceBlocks blocks, per-block pulls instead
+  // (AxisPullCost): one residual over every block of a large room makes
+  // Ceres's normal matrix dense.
+  static constexpr size_t kDenseBalanceBlocks = 32;
   void VisualBalance() {
     std::vector<int> slots;
     std::vector<VisualBalanceCost::Part> parts;
+    std::vector<double> share;  // per block: its share of the total area
+    double area = 0;
+    Vec2 m = Vec2::Zero();
     for (int i : TargetItems(*con, "targets", *ctx, "floor")) {
-      if (Shape(i).hw * Shape(i).hd <= 0) continue;
+      const BoxShape sh = Shape(i);
+      const double a = 4 * sh.hw * sh.hd;
+      if (a <= 0) continue;
       int s = Slot(i);
       auto at = std::find(slots.begin(), slots.end(), s);
-      parts.push_back({int(at - slots.begin()), Shape(i)});
-      if (at == slots.end()) slots.push_back(s);
+      parts.push_back({int(at - slots.begin()), sh});
+      if (at == slots.end()) {
+        slots.push_back(s);
+        share.push_back(0);
+      }
+      share[size_t(parts.back().block)] += a;
+      area += a;
+      m += a * Center(i);
     }
     if (parts.empty()) return;
     Vec2 lo, hi;
     room.floor.BoundingBox(&lo, &hi);
+    const Vec2 half = 0.5 * (hi - lo), g = room.floor.Centroid();
     // Aimed a tenth inside the limit: a hinge reaching 0 exactly on it
     // would leave the check failing by rounding.
-    Add(VisualBalanceCost::Create(parts, int(slots.size()), room.floor.Centroid(), 0.5 * (hi - lo),
-                                  0.9 * con->Num("max_offset_ratio")),
-        slots);
+    const double ratio = 0.9 * con->Num("max_offset_ratio");
+    if (slots.size() <= kDenseBalanceBlocks) {
+      Add(VisualBalanceCost::Create(parts, int(slots.size()), g, half, ratio), slots);
+      return;
+    }
+    m /= area;
+    double sum_w2 = 0;
+    for (size_t b = 0; b < slots.size(); ++b) {
+      share[b] /= area;
+      if (Movable(slots[b])) sum_w2 += share[b] * share[b];
+    }
+    if (sum_w2 <= 0) return;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double offset = axis == 0 ? m.x() - g.x() : m.y() - g.y(), h = axis == 0 ? half.x() : half.y();
+      const double excess = std::fabs(offset) / h - ratio;
+      if (excess <= 0) continue;
+      const double shift = (offset > 0 ? -1.0 : 1.0) * excess * h;  // the centroid's move D
+      for (size_t b = 0; b < slots.size(); ++b) {
+        if (!Movable(slots[b])) continue;
+        const double target = poses->slots()[slots[b]].p[axis] + shift * share[b] / sum_w2;
+        // Scaled by 1/sqrt(sum w^2): the pulls together weigh what the one
+        // dense residual would (N equal shares: each sqrt(N) times its own).
+        Add(AxisPullCost::Create(axis, target, shift > 0 ? 1.0 : -1.0, share[b] / (h * std::sqrt(sum_w2))), {slots[b]});
+      }
+    }
   }
   void Sightline() {
     if (!con->Flag("clear")) return;

@@ -367,6 +367,33 @@ TEST(Solver, VisualBalanceIsOptimized) {
   EXPECT_TRUE(staged);
 }
 
+TEST(Solver, VisualBalanceIsOptimizedInALargeRoomByPerItemPulls) {
+  // Forty boxes in the west half of a 12 x 6 m room, more blocks than one
+  // dense balance term is built for: the per-block pulls bring the
+  // centroid within 0.2 of the half width in the T5 stage.
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "balance"}, {"criterion", "S5"}, {"kind", "visual_balance"}, {"max_offset_ratio", 0.2}});
+  std::vector<std::tuple<std::string, double, double, double, double, double>> items;
+  for (int k = 0; k < 40; ++k)
+    items.emplace_back("box_" + std::to_string(k), -5.2 + 0.9 * (k % 5), -2.2 + 0.9 * (k / 5) * 0.6, 0.5, 0.4, 0.0);
+  Case c = MakeCase(12.0, 6.0, items, cons, 3.0);
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(before.t1_all_pass());
+  ASSERT_TRUE(ResultOf(before, "balance").fail()) << ResultOf(before, "balance").detail;
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(ResultOf(r.after, "balance").pass()) << ResultOf(r.after, "balance").detail;
+  bool staged = false;
+  for (const auto& t : r.tiers)
+    if (t.tier == 5) {
+      staged = true;
+      EXPECT_EQ(t.failures_after[5], 0);
+    }
+  EXPECT_TRUE(staged);
+}
+
 TEST(Solver, AWallShelfOutOfReachIsHungLower) {
   // A wall shelf (with a box on it) whose top is 2.1 m, above an adult's
   // 1.83 m reach: heights are no solver variable, the aimed move lowers the
