@@ -338,6 +338,27 @@ TEST(Solver, ReachabilityOpensTheWayToABoxedInShelf) {
   EXPECT_TRUE(reach(r.after).pass()) << reach(r.after).detail;
 }
 
+// The file's `balance` constraint fails in the draft and passes after the
+// solve, and Ceres did it: in the T5 stage, before any discrete move (which
+// could also relocate an item).
+void ExpectBalancedByTheT5Stage(const Case& c, double time_limit_s) {
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(before.t1_all_pass());
+  ASSERT_TRUE(ResultOf(before, "balance").fail()) << ResultOf(before, "balance").detail;
+  SolveOptions opt;
+  opt.time_limit_s = time_limit_s;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(ResultOf(r.after, "balance").pass()) << ResultOf(r.after, "balance").detail;
+  bool staged = false;
+  for (const auto& t : r.tiers)
+    if (t.tier == 5) {
+      staged = true;
+      EXPECT_EQ(t.failures_after[5], 0);
+    }
+  EXPECT_TRUE(staged);
+}
+
 TEST(Solver, VisualBalanceIsOptimized) {
   // Four cabinets crowded into the west third of a 6 x 4 m room: their
   // centroid is 0.6 of the half width off centre, and only the balance
@@ -348,23 +369,7 @@ TEST(Solver, VisualBalanceIsOptimized) {
                     {{"cab_a", -2.2, -1.0, 1.0, 0.5, 90}, {"cab_b", -1.6, 0.0, 1.0, 0.5, 90},
                      {"cab_c", -2.2, 1.0, 1.0, 0.5, 90}, {"cab_d", -1.0, -1.2, 1.0, 0.5, 180}},
                     cons);
-  Evaluation before = Evaluate(c.scene, c.room, c.set);
-  ASSERT_TRUE(before.t1_all_pass());
-  ASSERT_TRUE(ResultOf(before, "balance").fail()) << ResultOf(before, "balance").detail;
-  SolveOptions opt;
-  opt.time_limit_s = 10;
-  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
-  EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(ResultOf(r.after, "balance").pass()) << ResultOf(r.after, "balance").detail;
-  // Ceres did it, in the T5 stage, before any discrete move (which could
-  // also relocate a cabinet).
-  bool staged = false;
-  for (const auto& t : r.tiers)
-    if (t.tier == 5) {
-      staged = true;
-      EXPECT_EQ(t.failures_after[5], 0);
-    }
-  EXPECT_TRUE(staged);
+  ExpectBalancedByTheT5Stage(c, 10);
 }
 
 TEST(Solver, VisualBalanceIsOptimizedInALargeRoomByPerItemPulls) {
@@ -377,21 +382,7 @@ TEST(Solver, VisualBalanceIsOptimizedInALargeRoomByPerItemPulls) {
   for (int k = 0; k < 40; ++k)
     items.emplace_back("box_" + std::to_string(k), -5.2 + 0.9 * (k % 5), -2.2 + 0.9 * (k / 5) * 0.6, 0.5, 0.4, 0.0);
   Case c = MakeCase(12.0, 6.0, items, cons, 3.0);
-  Evaluation before = Evaluate(c.scene, c.room, c.set);
-  ASSERT_TRUE(before.t1_all_pass());
-  ASSERT_TRUE(ResultOf(before, "balance").fail()) << ResultOf(before, "balance").detail;
-  SolveOptions opt;
-  opt.time_limit_s = 20;
-  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
-  EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(ResultOf(r.after, "balance").pass()) << ResultOf(r.after, "balance").detail;
-  bool staged = false;
-  for (const auto& t : r.tiers)
-    if (t.tier == 5) {
-      staged = true;
-      EXPECT_EQ(t.failures_after[5], 0);
-    }
-  EXPECT_TRUE(staged);
+  ExpectBalancedByTheT5Stage(c, 20);
 }
 
 TEST(Solver, AWallShelfOutOfReachIsHungLower) {
