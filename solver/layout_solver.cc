@@ -219,25 +219,10 @@ struct Solver {
     return rec;
   }
 
-  // The room axis nearest `yaw`: the closest quarter turn of any wall's
-  // direction (yaw itself in a room without walls).
-  double NearestRoomAxis(double yaw) const {
-    double best = yaw, off = 1e9;
-    for (const auto& w : room.walls) {
-      double q = 0.5 * kPi, ref = FacingToYaw(w.facing);
-      double axis = ref + std::round((yaw - ref) / q) * q;
-      if (std::fabs(axis - yaw) < off) {
-        off = std::fabs(axis - yaw);
-        best = axis;
-      }
-    }
-    return best;
-  }
-
   // Snaps *yaw onto its nearest room axis when within 0.25 deg of it; false
   // when it is askew.
   bool SnapToRoomAxis(double* yaw) const {
-    double axis = NearestRoomAxis(*yaw);
+    double axis = NearestRoomAxis(room, *yaw);
     if (std::fabs(axis - *yaw) > DegToRad(0.25)) return false;
     *yaw = axis;
     return true;
@@ -250,9 +235,9 @@ struct Solver {
     for (auto& it : scene->furniture) {
       if (it.fixed || it.placement.kind != PlacementKind::kFloor) continue;
       auto square = [&](double* facing) {
-        double yaw = FacingToYaw(*facing), off = std::fabs(NearestRoomAxis(yaw) - yaw);
+        double yaw = FacingToYaw(*facing), off = std::fabs(NearestRoomAxis(room, yaw) - yaw);
         if (off > DegToRad(0.25) && off <= DegToRad(max_deg)) {
-          *facing = YawToFacing(NearestRoomAxis(yaw));
+          *facing = YawToFacing(NearestRoomAxis(room, yaw));
           any = true;
         }
       };

@@ -29,6 +29,19 @@ void PlaceItem(Scene* scene, int i, double x, double z, double facing) {
   }
 }
 
+double NearestRoomAxis(const RoomModel& room, double yaw) {
+  double best = yaw, off = 1e9;
+  for (const auto& w : room.walls) {
+    double q = 0.5 * kPi, ref = FacingToYaw(w.facing);
+    double axis = ref + std::round((yaw - ref) / q) * q;
+    if (std::fabs(axis - yaw) < off) {
+      off = std::fabs(axis - yaw);
+      best = axis;
+    }
+  }
+  return best;
+}
+
 void LiftItem(Scene* scene, int i, double dy) {
   Item& it = scene->furniture[i];
   it.location.y() += dy;

@@ -21,6 +21,9 @@ inline int UniformInt(std::mt19937* rng, int n) { return int((*rng)() % uint32_t
 // Moves item i of `scene` to (x, z, facing); its per-mode poses shift with
 // it and its on: children ride along rigidly.
 void PlaceItem(Scene* scene, int i, double x, double z, double facing);
+// The room axis nearest `yaw` (radians): the closest quarter turn of any
+// wall's direction; yaw itself in a room without walls.
+double NearestRoomAxis(const RoomModel& room, double yaw);
 // Raises (dy > 0) or lowers item i, its per-mode poses and its on: children.
 void LiftItem(Scene* scene, int i, double dy);
 

@@ -17,19 +17,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The room axis (any wall's facing, or a quarter turn of it) nearest the
-// bearing f; f itself in a room without walls.
-double NearestRoomAxisBearing(const RoomModel& room, double f) {
-  double best = f, off = 1e9;
-  for (const auto& w : room.walls)
-    for (int q = 0; q < 4; ++q) {
-      double axis = NormalizeBearing(w.facing + 90.0 * q);
-      if (AngleDiffDeg(axis, f) < off) {
-        off = AngleDiffDeg(axis, f);
-        best = axis;
-      }
-    }
-  return best;
+// Bearing f turned square to the room when that stays within tol_deg of it:
+// an askew sofa wastes the floor around it, and Ceres (which holds square
+// items square) would not straighten it.
+double SquareWithin(const RoomModel& room, double f, double tol_deg) {
+  double axis = NormalizeBearing(YawToFacing(NearestRoomAxis(room, FacingToYaw(f))));
+  return AngleDiffDeg(axis, f) <= tol_deg ? axis : f;
 }
 
 // The first item a selector list names (items only), or -1.
@@ -169,9 +162,7 @@ bool SetInFrontOf(Scene* scene, const RoomModel& room, const ConstraintSet& set,
     for (double s : {0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 1.0, -1.0}) {
       if (std::fabs(s) > slide * d + 1e-9) continue;
       Vec2 p = pb.center() + d * pb.front() + s * pb.right();
-      double f = DirToBearing(pb.center() - p);
-      double axis = NearestRoomAxisBearing(room, f);
-      if (AngleDiffDeg(axis, f) <= 0.7 * facing_c.Num("angle_deg")) f = axis;
+      double f = SquareWithin(room, DirToBearing(pb.center() - p), 0.7 * facing_c.Num("angle_deg"));
       Scene trial = *scene;
       PlaceGroup(&trial, group, p.x(), p.y(), f);
       if (!on_floor(trial.furniture[a])) continue;
@@ -293,12 +284,9 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
         int a = who[UniformInt(rng, int(who.size()))];
         const Item& A = m.scene.furniture[a];
         const Item& B = m.scene.furniture[b];
-        double f = DirToBearing(Vec2(B.location.x() - A.location.x(), B.location.z() - A.location.z()));
-        // Square to the room when that still faces b well inside the bound:
-        // an askew sofa wastes the floor around it and Ceres (which holds
-        // square items square) would not straighten it.
-        double axis = NearestRoomAxisBearing(room, f);
-        if (AngleDiffDeg(axis, f) <= 0.7 * c->Num("angle_deg")) f = axis;
+        // Square to the room when that still faces b well inside the bound.
+        double f = SquareWithin(room, DirToBearing(Vec2(B.location.x() - A.location.x(), B.location.z() - A.location.z())),
+                                0.7 * c->Num("angle_deg"));
         PlaceItem(&m.scene, a, A.location.x(), A.location.z(), f);
         m.description = "turn " + scene.furniture[a].name + " to face " + bn;
         done = true;
@@ -503,12 +491,7 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       for (const auto& part : r.data["items"]) {
         int i = scene.ItemIndex(part["item"].get<std::string>());
         if (i < 0) continue;
-        int root = i;
-        while (m.scene.furniture[root].placement.kind == PlacementKind::kOn) {
-          int up = m.scene.ItemIndex(m.scene.furniture[root].placement.parent);
-          if (up < 0 || up == root) break;
-          root = up;
-        }
+        const int root = RootItem(m.scene, i);
         const Item& R = m.scene.furniture[root];
         if (R.fixed || R.placement.kind != PlacementKind::kWall || lifted.count(root)) continue;
         double bottom = part["bottom_m"].get<double>(), top = part["top_m"].get<double>();
