@@ -1,5 +1,7 @@
 #include "checks/evaluate.h"
 
+#include <memory>
+
 #include "checks/check_util.h"
 #include "checks/checks.h"
 #include "checks/layout.h"
@@ -28,15 +30,39 @@ std::array<int, 7> Evaluation::failures_by_tier() const {
 }
 
 Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintSet& set, const EvaluateOptions& options) {
-  Evaluation e;
+  // Results keep the mode-major order of the file (every report and
+  // comparison indexes them so), but are computed tier by tier so that a
+  // caller can stop after any tier; each mode keeps one context throughout,
+  // its caches shared by all its checks as before.
+  struct ModeChecks {
+    ModeLayout layout;
+    std::unique_ptr<CheckContext> ctx;
+  };
+  std::vector<ModeChecks> modes;
+  struct Slot { size_t mode; const Constraint* c; };
+  std::vector<Slot> slots;
+  modes.reserve(set.modes.size());
   for (const auto& mode : set.modes) {
     if (!options.only_mode.empty() && mode.id != options.only_mode) continue;
-    ModeLayout layout = BuildModeLayout(scene, mode);
-    CheckContext ctx(scene, room, set, mode, layout);
-    ctx.want_paths = options.want_paths;
-    ctx.measure_passes = options.measure_passes;
-    for (const auto& c : set.constraints) {
-      if (!c.InMode(mode.id)) continue;
+    modes.push_back({BuildModeLayout(scene, mode), nullptr});
+    ModeChecks& m = modes.back();
+    m.ctx = std::make_unique<CheckContext>(scene, room, set, mode, m.layout);
+    m.ctx->want_paths = options.want_paths;
+    m.ctx->measure_passes = options.measure_passes;
+    for (const auto& c : set.constraints)
+      if (c.InMode(mode.id)) slots.push_back({modes.size() - 1, &c});
+  }
+  // Computed tier-major into e.results (what stop_after sees), put back in
+  // slot order at the end.
+  Evaluation e;
+  std::vector<size_t> slot_of;
+  slot_of.reserve(slots.size());
+  e.results.reserve(slots.size());
+  for (int tier = 1; tier <= 6; ++tier) {
+    for (size_t k = 0; k < slots.size(); ++k) {
+      const Constraint& c = *slots[k].c;
+      if (c.tier != tier) continue;
+      const CheckContext& ctx = *modes[slots[k].mode].ctx;
       CheckFn fn = FindCheck(c.kind);
       CheckResult r;
       if (fn) {
@@ -46,13 +72,21 @@ Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintS
         r.status = CheckStatus::kSkipped;
         r.detail = "judged by an LLM/VLM (no endpoint configured)";
       }
-      e.results.push_back(r);
       auto& t = e.tiers[r.tier];
       if (r.pass()) t.passed++;
       else if (r.fail()) t.failed++;
       else t.skipped++;
+      e.results.push_back(std::move(r));
+      slot_of.push_back(k);
+    }
+    if (options.stop_after && tier < 6 && slot_of.size() < slots.size() && options.stop_after(tier, e)) {
+      e.complete = false;
+      return e;
     }
   }
+  std::vector<CheckResult> in_order(slots.size());
+  for (size_t i = 0; i < slot_of.size(); ++i) in_order[slot_of[i]] = std::move(e.results[i]);
+  e.results = std::move(in_order);
   return e;
 }
 

@@ -3,6 +3,7 @@
 // summarizes per tier. Judged kinds come back `skipped` (llm/judge fills
 // them in when an endpoint is configured).
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct TierSummary {
 struct Evaluation {
   std::vector<CheckResult> results;
   std::array<TierSummary, 7> tiers;  // index 1..6
+  // false when EvaluateOptions::stop_after ended it early: `results` then
+  // holds only the tiers evaluated (still in mode-major order).
+  bool complete = true;
   bool t1_all_pass() const { return tiers[1].failed == 0; }
   int numeric_total() const;
   int numeric_passed() const;
@@ -35,6 +39,11 @@ struct EvaluateOptions {
   // known to pass, one connectivity query instead of a bisection; what a
   // solver's candidate needs, its violation being 0 either way).
   bool measure_passes = true;
+  // Called after each tier t (every mode's results of tiers 1..t in hand);
+  // true stops the evaluation there. A search keeps only candidates better
+  // than its incumbent, and one already worse on tiers 1..t is worse
+  // whatever its later tiers hold.
+  std::function<bool(int tier, const Evaluation& so_far)> stop_after;
 };
 
 Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintSet& set,

@@ -18,8 +18,8 @@ struct Box2 {
   // ConvexPolygon, which normalizes.
   std::array<Vec2T<T>, 4> Corners() const {
     // Pose2::ToWorld's formula with one sine and cosine for all four.
-    using std::cos; using std::sin;
-    const T c = cos(pose.phi), s = sin(pose.phi);
+    T c, s;
+    CosSin(pose.phi, &c, &s);
     auto at = [&](const T& u, const T& v) { return Vec2T<T>(pose.x + u * c + v * s, pose.z - u * s + v * c); };
     return {at(half_w, -half_d), at(half_w, half_d), at(-half_w, half_d), at(-half_w, -half_d)};
   }

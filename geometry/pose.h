@@ -9,6 +9,7 @@
 // ceres::Jet can flow through.
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 
 namespace f2s {
 
@@ -44,6 +45,38 @@ inline Vec2 BearingDir(double facing_deg) {
 // Compass bearing of a world direction.
 inline double DirToBearing(const Vec2& d) { return NormalizeBearing(RadToDeg(std::atan2(d.x(), -d.y()))); }
 
+// cos and sin of a yaw through a four-entry memo per thread: a solve asks
+// for the same few yaws (items held square to the walls) millions of times
+// and the two libm calls were a tenth of it. Exactly the values std::cos and
+// std::sin give, so results do not change.
+struct CosSinValue { double c, s; };
+inline CosSinValue CachedCosSin(double a) {
+  thread_local double key[4] = {NAN, NAN, NAN, NAN};
+  thread_local CosSinValue value[4];
+  thread_local unsigned next = 0;
+  for (int i = 0; i < 4; ++i)
+    if (key[i] == a) return value[i];
+  unsigned k = next++ & 3u;
+  key[k] = a;
+  value[k] = {std::cos(a), std::sin(a)};
+  return value[k];
+}
+
+// *c = cos(phi), *s = sin(phi) for double or a ceres::Jet (its value part
+// through the memo, its derivative part as Ceres's own cos and sin form it).
+template <typename T>
+void CosSin(const T& phi, T* c, T* s) {
+  if constexpr (std::is_same_v<T, double>) {
+    CosSinValue v = CachedCosSin(phi);
+    *c = v.c;
+    *s = v.s;
+  } else {
+    CosSinValue v = CachedCosSin(phi.a);
+    *c = T(v.c, -v.s * phi.v);
+    *s = T(v.s, v.c * phi.v);
+  }
+}
+
 template <typename T>
 struct Pose2 {
   T x, z, phi;  // centre and yaw (radians)
@@ -51,22 +84,24 @@ struct Pose2 {
   Vec2T<T> center() const { return Vec2T<T>(x, z); }
   // Local +Z (front) and local +X (right) as world unit vectors.
   Vec2T<T> front() const {
-    using std::cos; using std::sin;
-    return Vec2T<T>(sin(phi), cos(phi));
+    T c, s;
+    CosSin(phi, &c, &s);
+    return Vec2T<T>(s, c);
   }
   Vec2T<T> right() const {
-    using std::cos; using std::sin;
-    return Vec2T<T>(cos(phi), -sin(phi));
+    T c, s;
+    CosSin(phi, &c, &s);
+    return Vec2T<T>(c, -s);
   }
   Vec2T<T> ToWorld(const T& u, const T& v) const {
-    using std::cos; using std::sin;
-    T c = cos(phi), s = sin(phi);
+    T c, s;
+    CosSin(phi, &c, &s);
     return Vec2T<T>(x + u * c + v * s, z - u * s + v * c);
   }
   // Inverse of ToWorld: world point to local (u, v).
   Vec2T<T> ToLocal(const Vec2T<T>& p) const {
-    using std::cos; using std::sin;
-    T c = cos(phi), s = sin(phi);
+    T c, s;
+    CosSin(phi, &c, &s);
     T dx = p.x() - x, dz = p.y() - z;
     return Vec2T<T>(dx * c - dz * s, dx * s + dz * c);
   }

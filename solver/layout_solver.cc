@@ -504,7 +504,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       for (int outer = 0; outer < 2; ++outer)
         s.SolveWith(&t, t1_only ? 1 : 6, outer, 80, &local, &trace, nullptr, 1.0, free_items);
       s.SolveWith(&t, 1, 2, 100, &local, &trace, nullptr, 1.0, free_items);
-      const EvaluateOptions eo = SolverEvaluation();
+      // Only a candidate better than the incumbent is kept: its evaluation
+      // stops at the first tier that shows it worse.
+      EvaluateOptions eo = SolverEvaluation();
+      eo.stop_after = [&best_score](int tier, const Evaluation& e) {
+        return best_score.BetterThan(TierScore::Of(e), tier);
+      };
       evals[k] = Evaluate(t, room, set, eo);
       // A candidate that breaks T1 loses to the incumbent whatever else it
       // gains: the move is tried once more as made, solved for T1 alone.
@@ -519,6 +524,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
           s.SolveWith(&u, 1, 1, 60, &local, &trace);
           ue = Evaluate(u, room, set, eo);
         }
+        // (Both evaluations are cut short only where both fail T1, and then
+        // neither can beat the incumbent.)
         if (TierScore::Of(ue).BetterThan(TierScore::Of(evals[k]))) {
           t = std::move(u);
           evals[k] = std::move(ue);
