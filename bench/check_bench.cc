@@ -41,7 +41,7 @@ Inputs LoadFiles(const std::string& scene_path, const std::string& constraints_p
   in.scene = LoadScene(scene_path);
   in.room = BuildRoom(in.scene, scene_path);
   in.set = LoadConstraints(constraints_path);
-  BindToScene(in.set, in.scene);
+  BindToScene(&in.set, in.scene);
   return in;
 }
 
@@ -109,7 +109,7 @@ Inputs Generated100() {
   in.scene = SceneFromJson(Json{{"room_structure", rs}, {"furniture", furniture}}, "generated100");
   in.room = BuildRoom(in.scene, "generated100");
   in.set = ParseConstraints(Json{{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "generated100");
-  BindToScene(in.set, in.scene);
+  BindToScene(&in.set, in.scene);
   return in;
 }
 

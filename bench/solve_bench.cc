@@ -50,7 +50,7 @@ Inputs LoadDir(const std::string& dir) {
   in.scene = LoadScene(dir + "/scene.json");
   in.room = BuildRoom(in.scene, dir + "/scene.json");
   in.set = LoadConstraints(dir + "/constraints.json");
-  BindToScene(in.set, in.scene);
+  BindToScene(&in.set, in.scene);
   return in;
 }
 
@@ -63,7 +63,7 @@ Inputs Generated(int n) {
   in.scene = SceneFromJson(Json::parse(SceneText(c)), "generated.scene.json");
   in.room = BuildRoom(in.scene, "generated.scene.json");
   in.set = ParseConstraints(Json::parse(ConstraintsText(c)), "generated.constraints.json");
-  BindToScene(in.set, in.scene);
+  BindToScene(&in.set, in.scene);
   return in;
 }
 

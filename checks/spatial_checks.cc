@@ -107,6 +107,22 @@ CheckResult CheckNoOverlap(const Constraint& c, const CheckContext& ctx) {
       }
       worst = std::max(worst, d);
     }
+  // Radiators are solid too (docs/format.md §3.5): no target's box may
+  // overlap one in 3-D (a chest swallowing a radiator 0.15 m up passed).
+  for (int i : items) {
+    const ItemGeom& a = ctx.layout.items[i];
+    if (a.overlap_exempt || ctx.scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
+    for (const HeatSource& h : ctx.room.heat_sources) {
+      if (h.vent || std::min(a.top, h.top) - std::max(a.bottom, h.bottom) <= 1e-4) continue;
+      double d = BoxBoxPenetration(a.box, h.footprint) + margin;
+      if (d > kContactTolerance) {
+        AddOffender(&r, ctx.Name(i));
+        AddOffender(&r, "radiator");
+        pairs.push_back({{"a", ctx.Name(i)}, {"b", h.name}, {"depth_m", d}});
+      }
+      worst = std::max(worst, d);
+    }
+  }
   FinishAtMost(&r, worst, 0.0);
   r.detail = r.pass() ? "no two footprints overlap" : std::to_string(pairs.size()) + " overlapping pairs, deepest " + Fmt(worst) + " m";
   if (!pairs.empty()) r.data["pairs"] = pairs;

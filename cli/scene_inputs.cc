@@ -13,7 +13,7 @@ Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_
   in.room = BuildRoom(in.scene, scene_path);
   if (!constraints_path.empty()) {
     in.constraints = LoadConstraints(constraints_path);
-    BindToScene(*in.constraints, in.scene);
+    BindToScene(&*in.constraints, in.scene);
     if (implicit) AddImplicitConstraints(&*in.constraints);
   }
   return in;

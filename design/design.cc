@@ -338,7 +338,7 @@ DesignResult RunDesign(llm::LlmClient& client, const DesignOptions& o) {
     draft = LoadScene(f.draft);
     room = BuildRoom(draft, f.draft);
     set = LoadConstraints(f.constraints);
-    BindToScene(set, draft);
+    BindToScene(&set, draft);
     AddImplicitConstraints(&set);
     SolveOptions so;
     so.seed = o.seed;

@@ -462,7 +462,25 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
 
 ConstraintSet LoadConstraints(const std::string& path) { return ParseConstraints(ReadJsonFile(path), path); }
 
-void BindToScene(const ConstraintSet& set, const Scene& scene) {
+void BindToScene(ConstraintSet* bound, const Scene& scene) {
+  const RoomModel room = BuildRoom(scene, bound->scene_path.value_or("scene"));
+  // A bare name that is no item but a door, threshold or window of the
+  // scene selects that opening where an opening can stand (a path's or
+  // sightline's end, a workflow step, the doors and windows of their
+  // kinds): the spec's own workflow example writes "sequence":
+  // ["door_main", "desk"].
+  auto resolve = [&](Selector* s) {
+    if (s->kind != SelectorKind::kItem || scene.ItemIndex(s->name) >= 0) return;
+    if (const Opening* o = room.FindOpening(s->name))
+      s->kind = o->kind == OpeningKind::kWindow ? SelectorKind::kWindow : SelectorKind::kDoor;
+  };
+  for (auto& a : bound->activities)
+    for (auto& s : a.sequence) resolve(&s);
+  for (auto& c : bound->constraints)
+    for (auto& [key, sels] : c.selectors)
+      if (key == "sequence" || key == "from" || key == "to" || key == "doors" || key == "windows")
+        for (auto& s : sels) resolve(&s);
+  const ConstraintSet& set = *bound;
   JsonView root(set.raw, set.file);
   auto item_exists = [&](const JsonView& v, const std::string& name) {
     if (scene.ItemIndex(name) < 0) v.Fail("\"" + name + "\" is not an item of the scene");
@@ -513,7 +531,6 @@ void BindToScene(const ConstraintSet& set, const Scene& scene) {
       }
     }
   }
-  const RoomModel room = BuildRoom(scene, set.scene_path.value_or("scene"));
   auto cv = root.At("constraints");
   for (size_t i = 0; i < set.constraints.size(); ++i) {
     const Constraint& c = set.constraints[i];

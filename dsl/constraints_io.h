@@ -12,7 +12,9 @@ namespace f2s {
 
 ConstraintSet ParseConstraints(const Json& j, const std::string& file);
 ConstraintSet LoadConstraints(const std::string& path);
-void BindToScene(const ConstraintSet& set, const Scene& scene);
+// Also resolves a bare name that is a door, threshold or window of the scene
+// (not an item) to that opening where one can stand (docs/format.md §5).
+void BindToScene(ConstraintSet* set, const Scene& scene);
 
 // Resolves "persona:<id>.<param>" (or "persona:*.<param>", over `activity`'s
 // personas or all of them); a range parameter may take ".min" or ".max".

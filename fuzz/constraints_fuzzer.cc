@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // relative "scene" key resolves the same way.
     f2s::ConstraintSet set = f2s::ParseConstraints(f2s::ParseJsonText(text, "examples/spare_room/constraints.json"),
                                                    "examples/spare_room/constraints.json");
-    f2s::BindToScene(set, SpareRoom());
+    f2s::BindToScene(&set, SpareRoom());
   } catch (const f2s::InputError&) {
   }
   return 0;

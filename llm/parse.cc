@@ -332,7 +332,7 @@ std::vector<std::string> ValidateConstraintJson(const Json& j, const std::string
   std::vector<std::string> errors;
   auto check = [&](const Json& doc, ConstraintSet* set) {
     ConstraintSet s = ParseConstraints(doc, label);
-    if (scene) BindToScene(s, *scene);
+    if (scene) BindToScene(&s, *scene);
     if (set) *set = std::move(s);
   };
   std::string first_pointer;

@@ -829,7 +829,10 @@ Json DraftFurniture(LlmClient& client, const std::string& description, const Jso
     s["furniture"] = all;
     try {
       Scene parsed = SceneFromJson(s, "furniture draft");
-      if (constraints) BindToScene(*constraints, parsed);
+      if (constraints) {
+        ConstraintSet bound = *constraints;
+        BindToScene(&bound, parsed);
+      }
     } catch (const InputError& e) {
       return {e.what()};
     }

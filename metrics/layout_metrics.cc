@@ -55,6 +55,14 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
       if (horizontal <= tol) continue;
       m.collisions.push_back({scene.furniture[i].name, scene.furniture[j].name, std::min(vertical, horizontal)});
     }
+    // A radiator is as solid as a chest (vents are openings, not boxes).
+    for (const HeatSource& h : room.heat_sources) {
+      if (h.vent) continue;
+      double vertical = std::min(a.top, h.top) - std::max(a.bottom, h.bottom);
+      if (vertical <= tol) continue;
+      double horizontal = ConvexPenetration(Corners(a.box), Corners(h.footprint));
+      if (horizontal > tol) m.collisions.push_back({scene.furniture[i].name, h.name, std::min(vertical, horizontal)});
+    }
   }
   for (size_t i = 0; i < layout.items.size(); ++i) {
     const ItemGeom& g = layout.items[i];

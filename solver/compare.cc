@@ -170,7 +170,7 @@ CompareCase LoadCompareCase(const std::string& dir) {
   c.scene = LoadScene(scene);
   c.room = BuildRoom(c.scene, scene);
   c.set = LoadConstraints(cons);
-  BindToScene(c.set, c.scene);
+  BindToScene(&c.set, c.scene);
   return c;
 }
 

@@ -477,17 +477,28 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // checks); a round is not begun when the last one would not fit before then.
   double search_deadline = Seconds(s.start) + 0.7 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
   double round_s = 0;
+  // The moves aim at the lowest failing tier from `focus` on; after a third
+  // of the idle rounds without an accepted move there, at the next tier that
+  // fails: a failure no move mends (a fixed fridge facing a wall, a sofa bed
+  // too large for the room) must not keep the tiers below from the search.
+  int focus = 1, focus_idle = 0;
+  const int focus_rounds = std::max(1, opt.search_rounds / 3);
   for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
                                 Seconds(s.start) + round_s < search_deadline;
        ++round) {
     auto round_start = Clock::now();
-    auto moves = ProposeMoves(best, room, set, best_eval, &rng, batch);
+    int aimed_at = 0;
+    auto moves = ProposeMoves(best, room, set, best_eval, &rng, batch, focus, &aimed_at);
+    if (moves.empty() && focus > 1) {  // past the last tier with a move: from the top again
+      focus = 1;
+      moves = ProposeMoves(best, room, set, best_eval, &rng, batch, focus, &aimed_at);
+    }
     if (moves.empty()) break;
     std::vector<Scene> trials(moves.size());
     std::vector<Evaluation> evals(moves.size());
     // While T1 fails it decides every comparison: candidates are solved for
     // T1 alone (the soft tiers' pull broke T1 further in crowded rooms).
-    const bool t1_only = best_eval.tiers[1].failed > 0;
+    const bool t1_only = best_eval.tiers[1].failed > 0 && aimed_at == 1;
     auto run = [&](size_t k) {
       // A candidate begun past the time limit is the incumbent (never better):
       // one of a large room's rounds could otherwise run far past it.
@@ -513,7 +524,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
       evals[k] = Evaluate(t, room, set, eo);
       // A candidate that breaks T1 loses to the incumbent whatever else it
       // gains: the move is tried once more as made, solved for T1 alone.
-      if (!t1_only && evals[k].tiers[1].failed > 0 && !s.OutOfTime()) {
+      if (!t1_only && TierScore::Of(evals[k]).failures[1] > best_score.failures[1] && !s.OutOfTime()) {
         Scene u = moves[k].scene;
         for (int outer = 0; outer < 2; ++outer)
           s.SolveWith(&u, 1, outer, 100, &local, &trace, nullptr, 1.0, free_items);
@@ -524,8 +535,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
           s.SolveWith(&u, 1, 1, 60, &local, &trace);
           ue = Evaluate(u, room, set, eo);
         }
-        // (Both evaluations are cut short only where both fail T1, and then
-        // neither can beat the incumbent.)
+        // (An evaluation is cut short only when already worse than the
+        // incumbent on T1, and T1 alone then decides between the two.)
         if (TierScore::Of(ue).BetterThan(TierScore::Of(evals[k]))) {
           t = std::move(u);
           evals[k] = std::move(ue);
@@ -544,6 +555,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     }
     result.search_trials += int(moves.size());
     idle = pick >= 0 ? 0 : idle + 1;
+    focus_idle = pick >= 0 ? 0 : focus_idle + 1;
+    if (pick >= 0) focus = 1;
+    else if (focus_idle >= focus_rounds) {
+      focus = aimed_at + 1;
+      focus_idle = 0;
+    }
     if (pick >= 0) {
       best = trials[pick];
       best_eval = evals[pick];
@@ -717,23 +734,36 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   if (hygiene_on)
     log("hygiene: " + std::to_string(result.hygiene_accepted) + " moves accepted, at " +
         std::to_string(Seconds(s.start)).substr(0, 5) + " s");
-  // Whole-degree facings, then a final T1 polish if rounding broke anything.
+  // Whole-degree facings always (the format's facings are integers; a
+  // solved scene with 179.567 is not a file every reader takes). A rounding
+  // that costs anything gets a short polish of T1 alone and of every tier,
+  // each rounded again, and the best of the three is kept, unless even that
+  // is worse than the input, which is then returned as it came.
   ReattachChildren(&best, s.relatives);
   Scene rounded = best;
   s.Finalize(&rounded);
   Evaluation re = s.Eval(rounded);
-  if (TierScore::Of(re).BetterThan(best_score) || !best_score.BetterThan(TierScore::Of(re))) {
-    best = rounded;
-    best_eval = re;
-  } else {
-    Scene polished = rounded;
-    s.SolveOnce(&polished, 1, 0, 50);
-    s.Finalize(&polished);
-    Evaluation pe = s.Eval(polished);
-    if (!best_score.BetterThan(TierScore::Of(pe))) {
-      best = polished;
-      best_eval = pe;
+  TierScore rs = TierScore::Of(re);
+  if (best_score.BetterThan(rs))
+    for (int tier : {1, 6}) {
+      Scene polished = rounded;
+      s.SolveOnce(&polished, tier, 0, 50);
+      ReattachChildren(&polished, s.relatives);
+      s.Finalize(&polished);
+      Evaluation pe = s.Eval(polished);
+      TierScore ps = TierScore::Of(pe);
+      if (ps.BetterThan(rs)) {
+        rounded = std::move(polished);
+        re = std::move(pe);
+        rs = ps;
+      }
     }
+  if (TierScore::Of(result.before).BetterThan(rs)) {
+    best = input;
+    best_eval = result.before;
+  } else {
+    best = std::move(rounded);
+    best_eval = std::move(re);
   }
   // The goals after the stage (and the rounding); skipped with the stage,
   // or taken from its last accepted state when the time is already up.

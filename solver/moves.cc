@@ -10,16 +10,13 @@
 
 namespace f2s {
 
-std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
-                               const Evaluation& eval, std::mt19937* rng, int max_moves) {
-  // The lowest tier that still fails, and the items to blame there.
-  int tier = 0;
-  for (int t = 1; t <= 6 && !tier; ++t)
-    if (eval.tiers[t].failed > 0) tier = t;
-  std::vector<Move> moves;
-  if (!tier) return moves;
-  // About half the batch aimed at one failing constraint each, the rest random.
-  moves = ProposeTargetedMoves(scene, room, set, eval, tier, rng, (max_moves + 1) / 2);
+namespace {
+
+// Moves for the failures of one tier: about half the batch aimed at one
+// failing constraint each, the rest random moves of the items to blame.
+std::vector<Move> MovesForTier(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
+                               const Evaluation& eval, int tier, std::mt19937* rng, int max_moves) {
+  std::vector<Move> moves = ProposeTargetedMoves(scene, room, set, eval, tier, rng, (max_moves + 1) / 2);
   std::vector<std::string> offenders;
   std::set<std::string> against_wall;
   for (const auto& r : eval.results) {
@@ -121,6 +118,25 @@ std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const 
     moves.push_back(std::move(m));
   }
   return moves;
+}
+
+}  // namespace
+
+std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
+                               const Evaluation& eval, std::mt19937* rng, int max_moves, int from_tier,
+                               int* aimed_at) {
+  // The lowest tier from `from_tier` on that still fails and has a move to
+  // offer: one whose failures no move can touch (a fixed item out of place)
+  // must not end the search for the tiers below it.
+  if (aimed_at) *aimed_at = 0;
+  for (int tier = std::max(1, from_tier); tier <= 6; ++tier) {
+    if (eval.tiers[tier].failed == 0) continue;
+    std::vector<Move> moves = MovesForTier(scene, room, set, eval, tier, rng, max_moves);
+    if (moves.empty()) continue;
+    if (aimed_at) *aimed_at = tier;
+    return moves;
+  }
+  return {};
 }
 
 }  // namespace f2s

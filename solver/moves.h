@@ -23,7 +23,11 @@ struct Move {
   Scene scene;
 };
 
+// Moves aimed at the lowest tier from `from_tier` on that fails and has a
+// move to offer (its failures' items are not all fixed); *aimed_at gets
+// that tier (0: no move).
 std::vector<Move> ProposeMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
-                               const Evaluation& eval, std::mt19937* rng, int max_moves);
+                               const Evaluation& eval, std::mt19937* rng, int max_moves, int from_tier = 1,
+                               int* aimed_at = nullptr);
 
 }  // namespace f2s

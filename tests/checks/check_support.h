@@ -84,7 +84,7 @@ inline Case Load(const Json& scene, const Json& constraints) {
   c.scene = f2s::SceneFromJson(scene, "test.scene.json");
   c.room = f2s::BuildRoom(c.scene, "test.scene.json");
   c.set = f2s::ParseConstraints(constraints, "test.constraints.json");
-  f2s::BindToScene(c.set, c.scene);
+  f2s::BindToScene(&c.set, c.scene);
   return c;
 }
 

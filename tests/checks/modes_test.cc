@@ -14,7 +14,7 @@ Case Fixture(const std::string& constraints) {
   c.scene = LoadScene(scene);
   c.room = BuildRoom(c.scene, scene);
   c.set = LoadConstraints(FixturePath("checks/" + constraints));
-  BindToScene(c.set, c.scene);
+  BindToScene(&c.set, c.scene);
   return c;
 }
 

@@ -219,7 +219,7 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
   Scene scene = LoadScene(SourcePath(kSpareScene));
   RoomModel room = BuildRoom(scene, kSpareScene);
   ConstraintSet set = LoadConstraints(SourcePath(kSpareConstraints));
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   AddImplicitConstraints(&set);  // as f2s check does (none for this file)
   Evaluation ev = Evaluate(scene, room, set);
   ASSERT_EQ(ev.results.size(), e["results"].size());

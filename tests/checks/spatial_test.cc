@@ -132,6 +132,25 @@ TEST(NoOverlap, AllowedPairsRugsOnItemsAndHeightsAreExempt) {
   EXPECT_NEAR(allowed.measured, 0.0, 1e-12);
 }
 
+// A radiator is a box too (docs/format.md §3.5): a chest may not swallow
+// one; a shelf above it and a bench lower than its bottom clear it in 3-D.
+TEST(NoOverlap, ItemsStayClearOfRadiatorsIn3D) {
+  // North wall's inner face at z = -2; the radiator 1.0 wide, 0.1 deep, 0.15 .. 0.75 m.
+  Json room = Room4(Json::array({OpeningEntry("radiator_n", "radiator", 0, -1.95, 1.0, 0.15, 0.75, 180)}));
+  Json chest = Floor("chest", 0.3, -1.75, 1.0, 0.5, 0.8);  // z in [-2, -1.5]: 0.1 into it
+  Json shelf = Placed("wall", "shelf", 0, 1.2, -1.85, 1.0, 0.3, 0.3);
+  Json bench = Floor("bench", -1.2, -1.75, 1.0, 0.5, 0.12);  // top 0.12 under its bottom
+  CheckResult r = CheckOne(SceneJson(room, Json::array({chest, shelf, bench})), C("no_overlap", "S1"));
+  EXPECT_TRUE(r.fail());
+  EXPECT_NEAR(r.measured, 0.1, 1e-9);
+  EXPECT_THAT(r.offenders, UnorderedElementsAre("chest", "radiator"));
+  ASSERT_EQ(r.data["pairs"].size(), 1u);
+  EXPECT_EQ(r.data["pairs"][0]["b"], "radiator_n");
+  chest["location"][2] = -1.6;  // its back 0.05 off the radiator
+  CheckResult clear = CheckOne(SceneJson(room, Json::array({chest, shelf, bench})), C("no_overlap", "S1"));
+  EXPECT_TRUE(clear.pass()) << clear.detail;
+}
+
 TEST(NoOverlap, AnAllowedTuckHasADepthAndStaysClearOfWhatStandsOnThePartner) {
   // The desk spans z -1.9 .. -1.3; the chair (0.5 deep) at z -1.45 goes in
   // 0.4: past half its depth (0.25) by 0.15. The monitor on the desk spans

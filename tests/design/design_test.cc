@@ -130,10 +130,10 @@ TEST(Design, WholePipelineWritesEveryFile) {
   ConstraintSet set = LoadConstraints(out + "/constraints.json");
   ASSERT_TRUE(set.scene_path.has_value());
   EXPECT_TRUE(fs::equivalent(*set.scene_path, out + "/draft.json"));
-  BindToScene(set, draft);
+  BindToScene(&set, draft);
   EXPECT_EQ(set.constraints.size(), ConstraintsJson()["constraints"].size());
   Scene solved = LoadScene(out + "/solved.json");
-  BindToScene(set, solved);
+  BindToScene(&set, solved);
   EXPECT_EQ(solved.furniture.size(), 5u);
   EXPECT_NE(solved.description.value_or("").find("Solved by f2s"), std::string::npos);
   EXPECT_TRUE(IsPng(out + "/plan.png"));
@@ -272,7 +272,8 @@ TEST(Design, PauseThenResumeFromTheEditedStructure) {
   json report = ReadJsonFile(out + "/report.json");
   EXPECT_EQ(report["llm"]["calls"], 5);
   EXPECT_EQ(report["design"]["resumed_from"], out + "/structure.json");
-  BindToScene(LoadConstraints(out + "/constraints.json"), LoadScene(out + "/solved.json"));
+  ConstraintSet bound = LoadConstraints(out + "/constraints.json");
+  BindToScene(&bound, LoadScene(out + "/solved.json"));
 }
 
 TEST(Design, SeparateRoomDescription) {

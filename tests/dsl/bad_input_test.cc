@@ -18,6 +18,9 @@
 namespace f2s {
 namespace {
 
+// BindToScene on a set that is not needed afterwards.
+void BindCopy(ConstraintSet set, const Scene& scene) { BindToScene(&set, scene); }
+
 using f2s_test::FixturePath;
 using f2s_test::SourcePath;
 
@@ -118,7 +121,7 @@ void RunCase(const BadCase& c) {
     case Stage::kBind: {
       Scene scene = LoadScene(FixturePath(kBindScene));
       ConstraintSet set = LoadConstraints(path);
-      BindToScene(set, scene);
+      BindToScene(&set, scene);
       break;
     }
   }
@@ -156,7 +159,7 @@ TEST(BadInputBaseline, BaselinesAreValid) {
   // constraint fixtures are bound to small_room: both load cleanly.
   EXPECT_NO_THROW(LoadScene(FixturePath("bad_base.scene.json")));
   Scene scene = LoadScene(FixturePath(kBindScene));
-  EXPECT_NO_THROW(BindToScene(LoadConstraints(FixturePath("small_room.constraints.json")), scene));
+  EXPECT_NO_THROW(BindCopy(LoadConstraints(FixturePath("small_room.constraints.json")), scene));
 }
 
 TEST(BadInputBaseline, EveryBadFixtureIsListed) {
@@ -172,15 +175,15 @@ TEST(BadInputOptional, SelectorMatchingNothingIsAcceptedWhenOptional) {
   Json j = ReadJsonFile(FixturePath("bad/constraints_selector_matches_nothing.json"));
   j["constraints"][0]["optional"] = true;
   ConstraintSet set = ParseConstraints(j, "optional.json");
-  EXPECT_NO_THROW(BindToScene(set, scene));
+  EXPECT_NO_THROW(BindToScene(&set, scene));
   // A missing item is accepted the same way.
   j = ReadJsonFile(FixturePath("bad/constraints_missing_item.json"));
   j["constraints"][0]["optional"] = true;
-  EXPECT_NO_THROW(BindToScene(ParseConstraints(j, "optional.json"), scene));
+  EXPECT_NO_THROW(BindCopy(ParseConstraints(j, "optional.json"), scene));
   // optional does not excuse a missing door (a typo, not an absent item).
   j = ReadJsonFile(FixturePath("bad/constraints_missing_door.json"));
   j["constraints"][0]["optional"] = true;
-  EXPECT_THROW(BindToScene(ParseConstraints(j, "optional.json"), scene), InputError);
+  EXPECT_THROW(BindCopy(ParseConstraints(j, "optional.json"), scene), InputError);
 }
 
 // --- Bad input written inline: each expects an exact pointer and message. ---
@@ -193,7 +196,7 @@ std::string ErrorOf(const Json& j) {
       SceneFromJson(j, "inline.json");
     } else {
       Scene scene = LoadScene(FixturePath(kBindScene));
-      BindToScene(ParseConstraints(j, "inline.json"), scene);
+      BindCopy(ParseConstraints(j, "inline.json"), scene);
     }
   } catch (const InputError& e) {
     return e.pointer() + " | " + e.detail();
@@ -396,14 +399,14 @@ TEST(BadInputMutations, SceneNeverCrashes) {
 TEST(BadInputMutations, ConstraintsNeverCrash) {
   Scene scene = LoadScene(FixturePath("small_room.scene.json"));
   Json base = ReadJsonFile(FixturePath("small_room.constraints.json"));
-  int n = Mutate(base, [&](const Json& j) { BindToScene(ParseConstraints(j, "mutated.json"), scene); }, "small_room");
+  int n = Mutate(base, [&](const Json& j) { BindCopy(ParseConstraints(j, "mutated.json"), scene); }, "small_room");
   EXPECT_GT(n, 500);
 }
 
 TEST(BadInputMutations, SpareRoomConstraintsNeverCrash) {
   Scene scene = LoadScene(SourcePath("examples/spare_room/scene.json"));
   Json base = ReadJsonFile(SourcePath("examples/spare_room/constraints.json"));
-  int n = Mutate(base, [&](const Json& j) { BindToScene(ParseConstraints(j, "mutated.json"), scene); }, "spare_room");
+  int n = Mutate(base, [&](const Json& j) { BindCopy(ParseConstraints(j, "mutated.json"), scene); }, "spare_room");
   EXPECT_GT(n, 5000);
 }
 

@@ -74,7 +74,7 @@ TEST(ConstraintsLoad, SpareRoomExample) {
   const std::string path = SourcePath("examples/spare_room/constraints.json");
   ConstraintSet set = LoadConstraints(path);
   Scene scene = LoadScene(SourcePath("examples/spare_room/scene.json"));
-  EXPECT_NO_THROW(BindToScene(set, scene));
+  EXPECT_NO_THROW(BindToScene(&set, scene));
   ASSERT_TRUE(set.scene_path.has_value());
   EXPECT_EQ(std::filesystem::path(*set.scene_path).filename(), "scene.json");
   EXPECT_EQ(std::filesystem::path(*set.scene_path).parent_path(), std::filesystem::path(path).parent_path());
@@ -194,7 +194,7 @@ TEST(ConstraintsLoad, SelectorsParse) {
 TEST(ConstraintsBind, SmallRoomSelectorsResolve) {
   Scene scene = LoadScene(FixturePath("small_room.scene.json"));
   ConstraintSet set = LoadConstraints(FixturePath("small_room.constraints.json"));
-  EXPECT_NO_THROW(BindToScene(set, scene));
+  EXPECT_NO_THROW(BindToScene(&set, scene));
   // persona:* over owner and rider: the wheelchair's 1.067 m.
   EXPECT_DOUBLE_EQ(Find(set, "E1-path")->Num("min_width_m"), 1.067);
   auto items = [&](const std::string& text) {
@@ -212,6 +212,38 @@ TEST(ConstraintsBind, SmallRoomSelectorsResolve) {
   EXPECT_EQ(items("floor"), (V{"desk", "office_chair", "sofa_bed", "coffee_table"}));
   EXPECT_EQ(items("all").size(), 7u);
   EXPECT_EQ(items("door:door_main").size(), 0u);
+}
+
+
+// The spec's own sample writes a door by its bare name in an activity's
+// sequence; where an opening can stand (path and sightline ends, workflow
+// steps, the doors and windows of their kinds) a bare opening name selects it.
+TEST(ConstraintsBind, BareOpeningNamesSelectOpenings) {
+  Scene scene = LoadScene(FixturePath("small_room.scene.json"));
+  Json j = Json::parse(R"({
+    "format": "function2scene/constraints@1",
+    "activities": [{"id": "work", "objects": ["desk"], "sequence": ["door_main", "desk"]}],
+    "constraints": [
+      {"id": "flow", "criterion": "A3", "kind": "workflow", "activity": "work", "max_length_m": 9},
+      {"id": "path", "criterion": "E1", "kind": "path_clearance", "from": "door_main", "to": "desk", "min_width_m": 0.6},
+      {"id": "light", "criterion": "N1", "kind": "window_clear", "windows": ["window_n"]}]})");
+  ConstraintSet set = ParseConstraints(j, "bare.json");
+  ASSERT_NO_THROW(BindToScene(&set, scene));
+  EXPECT_EQ(set.activities[0].sequence[0].kind, SelectorKind::kDoor);
+  EXPECT_EQ(set.activities[0].sequence[1].kind, SelectorKind::kItem);
+  EXPECT_EQ(Find(set, "flow")->Sel("sequence")[0].kind, SelectorKind::kDoor);
+  EXPECT_EQ(Find(set, "path")->Sel("from")[0].kind, SelectorKind::kDoor);
+  EXPECT_EQ(Find(set, "light")->Sel("windows")[0].kind, SelectorKind::kWindow);
+  // Elsewhere a bare name is an item and an opening's name is still an error.
+  j["constraints"].push_back(
+      {{"id", "n"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "door_main"}, {"b", "desk"}, {"max_m", 1.0}});
+  ConstraintSet bad = ParseConstraints(j, "bare.json");
+  try {
+    BindToScene(&bad, scene);
+    ADD_FAILURE() << "a door as a near target was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/constraints/3/a"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

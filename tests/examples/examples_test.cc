@@ -54,7 +54,7 @@ TEST_P(ExampleCase, LoadsBindsAndEvaluates) {
     scene = LoadScene((dir / "scene.json").string());
     room = BuildRoom(scene, (dir / "scene.json").string());
     set = LoadConstraints((dir / "constraints.json").string());
-    BindToScene(set, scene);
+    BindToScene(&set, scene);
   });
   // The constraint file names its scene.
   ASSERT_TRUE(set.scene_path.has_value());

@@ -111,7 +111,7 @@ TEST_P(GeneratedOutput, LoadsAndBinds) {
       scene = LoadScene((dir / "scene.json").string());
       room = BuildRoom(scene, (dir / "scene.json").string());
       set = LoadConstraints((dir / "constraints.json").string());
-      BindToScene(set, scene);
+      BindToScene(&set, scene);
     }) << "n=" << p.n << " shape=" << p.shape << " seed=" << seed;
     EXPECT_EQ(int(scene.furniture.size()), p.n);
     EXPECT_EQ(room.shape, std::string(p.shape) == "L" ? "L-shape" : "rectangle");

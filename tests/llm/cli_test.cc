@@ -71,7 +71,7 @@ TEST(CliParse, WritesAValidBoundFile) {
   ConstraintSet set = LoadConstraints(out);
   ASSERT_TRUE(set.scene_path.has_value());
   EXPECT_TRUE(std::filesystem::equivalent(*set.scene_path, scene));
-  BindToScene(set, LoadScene(*set.scene_path));
+  BindToScene(&set, LoadScene(*set.scene_path));
   EXPECT_EQ(set.constraints.size(), ExampleConstraints()["constraints"].size());
   EXPECT_EQ(server.Requests()[0]["body"]["model"], "cli-model");
   // --model overrides the environment.
@@ -153,7 +153,8 @@ TEST(CliRoom, PauseThenResume) {
                                       " --constraints " + constraints);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_NE(r2.out.find("wrote " + out + ": 16 furniture items"), std::string::npos) << r2.out;
-  BindToScene(LoadConstraints(constraints), LoadScene(out));
+  ConstraintSet bound = LoadConstraints(constraints);
+  BindToScene(&bound, LoadScene(out));
 
   CmdResult both = F2s(dir, Env(s2), "room " + desc + " -o " + out + " --pause --resume x.json");
   EXPECT_EQ(both.exit_code, 2);

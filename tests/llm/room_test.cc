@@ -295,7 +295,8 @@ TEST(RoomPipeline, PauseThenResume) {
   Scene scene = LoadScene(dir / "scene.json");
   EXPECT_EQ(scene.furniture.size(), n);
   EXPECT_DOUBLE_EQ(scene.FindStructure("window_w")->location.z(), 0.3);  // the review survived
-  BindToScene(LoadConstraints(ExampleDir() + "/constraints.json"), scene);
+  ConstraintSet bound = LoadConstraints(ExampleDir() + "/constraints.json");
+  BindToScene(&bound, scene);
   auto reqs = server.Requests();
   ASSERT_EQ(reqs.size(), 1u);
   const json& msgs = reqs[0]["body"]["messages"];

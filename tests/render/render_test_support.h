@@ -249,7 +249,7 @@ inline std::string SourceDir() {
 }
 
 // A 4 x 3 m room (x in [-2, 2], z in [-1.5, 1.5]) with a hinged door on the
-// south wall, a window on the north wall and a radiator under it.
+// south wall, a window on the north wall and a radiator beside the desk.
 inline f2s::Json TestRoomStructure() {
   using f2s::Json;
   return Json::parse(R"([
@@ -262,7 +262,7 @@ inline f2s::Json TestRoomStructure() {
     {"name": "door_main", "type": "door", "location": [1.2, 1.05, 1.55], "dimensions": [0.9, 2.1, 0.05],
      "facing": 0, "hinge": "right", "main": true},
     {"name": "window_n", "type": "window", "location": [-0.5, 1.5, -1.55], "dimensions": [1.2, 1.0, 0.05], "facing": 180},
-    {"name": "radiator_n", "type": "radiator", "location": [-0.5, 0.35, -1.45], "dimensions": [0.8, 0.5, 0.1], "facing": 180}
+    {"name": "radiator_n", "type": "radiator", "location": [0.3, 0.35, -1.45], "dimensions": [0.8, 0.5, 0.1], "facing": 180}
   ])");
 }
 
@@ -310,7 +310,7 @@ inline Case MakeCase(const f2s::Json& furniture = TestFurniture(), const f2s::Js
   c.scene = f2s::SceneFromJson(f2s::Json{{"room_structure", TestRoomStructure()}, {"furniture", furniture}}, "test.scene.json");
   c.room = f2s::BuildRoom(c.scene, "test.scene.json");
   c.set = f2s::ParseConstraints(constraints, "test.constraints.json");
-  f2s::BindToScene(c.set, c.scene);
+  f2s::BindToScene(&c.set, c.scene);
   return c;
 }
 

@@ -53,7 +53,7 @@ inline RepairCase MakeRepairCase(double W, double D, const std::vector<ItemSpec>
   c.scene = SceneFromJson(SceneJson(W, D, items, door_x), "test.scene.json");
   c.room = BuildRoom(c.scene, "test.scene.json");
   c.set = ParseConstraints(ConstraintsJson(constraints, extra), "test.constraints.json");
-  BindToScene(c.set, c.scene);
+  BindToScene(&c.set, c.scene);
   return c;
 }
 

@@ -164,7 +164,7 @@ TEST(RepairLoop, AMoveForOneModeMayNotBreakTheSameConstraintInAnother) {
       testing::ConstraintsJson(Json::array({{{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"}}}),
                                {{"modes", Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", {"table"}}}})}}),
       "t.constraints.json");
-  BindToScene(c.set, c.scene);
+  BindToScene(&c.set, c.scene);
   RepairOptions opt;
   opt.limits.max_step_m = 3.0;
   ListPolicy policy({Move("chair", 1.9, 0.0)});
@@ -259,7 +259,7 @@ TEST(ApplyMove, ChildrenRideAlongAndModePosesStayApart) {
       testing::ConstraintsJson(Json::array({{{"id", "in"}, {"criterion", "S1"}, {"kind", "inside_room"}}}),
                                {{"modes", Json::array({{{"id", "day"}}, {{"id", "party"}, {"moves", {"table"}}}})}}),
       "t.constraints.json");
-  BindToScene(set, s);
+  BindToScene(&set, s);
   // Turning the desk by 180 deg about its centre carries the lamp to the mirrored spot.
   Scene a = s;
   RepairMove m = Move("desk", 0.5, 0.0, 180);
@@ -358,7 +358,7 @@ TEST(RepairLoop, SpareRoomIsDeterministicAndCountsItsChecks) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
   ConstraintSet set = LoadConstraints(Source("examples/spare_room/constraints.json"));
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   auto p1 = MakeScriptedPolicy(), p2 = MakeScriptedPolicy();
   RepairResult a = RepairLayout(scene, room, set, *p1), b = RepairLayout(scene, room, set, *p2);
   EXPECT_EQ(SceneToJson(a.scene).dump(), SceneToJson(b.scene).dump());

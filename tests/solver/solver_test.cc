@@ -63,7 +63,7 @@ Case MakeCase(double W, double D, const std::vector<std::tuple<std::string, doub
   c.scene = SceneFromJson(scene, "test.scene.json");
   c.room = BuildRoom(c.scene, "test.scene.json");
   c.set = ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "test.constraints.json");
-  BindToScene(c.set, c.scene);
+  BindToScene(&c.set, c.scene);
   return c;
 }
 
@@ -170,7 +170,7 @@ TEST(Solver, AWallItemOverAWindowIsHungOnSolidWall) {
                                     {{"id", "flush"}, {"criterion", "S2"}, {"kind", "supported"}},
                                     {{"id", "overlap"}, {"criterion", "S1"}, {"kind", "no_overlap"}}})}},
       "test.constraints.json");
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   Evaluation before = Evaluate(scene, room, set);
   ASSERT_FALSE(before.t1_all_pass());
   int hung = 0;
@@ -213,7 +213,7 @@ TEST(Solver, ASofaIsSetInFrontOfItsScreenWithItsTable) {
                                     {{"id", "view"}, {"criterion", "S3"}, {"kind", "viewing"}, {"screen", "tv"},
                                      {"viewer", "sofa"}, {"min_m", 1.8}, {"max_m", 3.0}, {"angle_deg", 30}}})}},
       "test.constraints.json");
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   Evaluation before = Evaluate(scene, room, set);
   ASSERT_TRUE(before.t1_all_pass());
   ASSERT_TRUE(ResultOf(before, "face").fail()) << ResultOf(before, "face").detail;
@@ -240,6 +240,54 @@ TEST(Solver, ASofaIsSetInFrontOfItsScreenWithItsTable) {
     }
   }
   EXPECT_GT(set_in_front, 0);
+}
+
+// Radiators are solid (docs/format.md §3.5): a chest drafted over one ends
+// clear of it, T1 met.
+TEST(Solver, AChestOverARadiatorIsMovedOffIt) {
+  const double W = 4.0, D = 3.5;
+  Json rs = RectWalls(W, D);
+  rs.push_back({{"name", "door_main"}, {"type", "door"}, {"location", {1.2, 1.05, D / 2 + 0.05}},
+                {"dimensions", {0.9, 2.1, 0.05}}, {"facing", 0}});
+  rs.push_back({{"name", "radiator_n"}, {"type", "radiator"}, {"location", {0.0, 0.45, -D / 2 + 0.05}},
+                {"dimensions", {1.0, 0.6, 0.1}}, {"facing", 180}});
+  Json furniture = Json::array({{{"name", "chest"}, {"orientation", "directional"}, {"location", {0.2, 0.4, -D / 2 + 0.25}},
+                                 {"dimensions", {1.0, 0.8, 0.5}}, {"facing", 180}, {"category", "storage"}}});
+  Scene scene = SceneFromJson({{"room_structure", rs}, {"furniture", furniture}}, "test.scene.json");
+  RoomModel room = BuildRoom(scene, "test.scene.json");
+  ConstraintSet set = ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", BasicConstraints()}},
+                                       "test.constraints.json");
+  BindToScene(&set, scene);
+  ASSERT_TRUE(ResultOf(Evaluate(scene, room, set), "overlap").fail());
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(scene, room, set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass()) << ResultOf(r.after, "overlap").detail;
+  const ItemGeom g = ItemGeometry(r.scene, 0, set.modes[0]);
+  EXPECT_LE(BoxBoxPenetration(g.box, room.heat_sources[0].footprint), 0.01);
+}
+
+// A T1 failure no move can mend (a fixed counter through the wall) does not
+// keep the search from the other tiers: the chair turned from its table is
+// turned back.
+TEST(Solver, AT1FailureNoMoveCanMendLeavesTheOtherTiersToTheSearch) {
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "face"}, {"criterion", "S3"}, {"kind", "facing"}, {"a", "chair"}, {"b", "table"}, {"angle_deg", 30}});
+  Case c = MakeCase(4.0, 3.5,
+                    {{"counter", -1.9, -1.2, 0.6, 1.2, 90}, {"table", 0.3, -0.3, 1.0, 0.8, 180},
+                     {"chair", 0.3, 0.45, 0.5, 0.5, 180}},
+                    cons, 1.2);
+  c.scene.furniture[0].fixed = true;
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(ResultOf(before, "in").fail());
+  ASSERT_TRUE(ResultOf(before, "face").fail()) << ResultOf(before, "face").detail;
+  SolveOptions opt;
+  opt.time_limit_s = 30;
+  opt.verbose = std::getenv("F2S_TEST_VERBOSE") != nullptr;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(ResultOf(r.after, "in").fail());
+  EXPECT_TRUE(ResultOf(r.after, "face").pass()) << ResultOf(r.after, "face").detail;
+  for (const auto& it : r.scene.furniture) EXPECT_EQ(it.facing, std::round(it.facing));
 }
 
 // A cluster moved as one keeps every member where it was relative to the
@@ -406,7 +454,7 @@ TEST(Solver, AWallShelfOutOfReachIsHungLower) {
        {"constraints", Json::array({{{"id", "flush"}, {"criterion", "S2"}, {"kind", "supported"}},
                                     {{"id", "reach"}, {"criterion", "E3"}, {"kind", "reach"}, {"targets", "shelf"}}})}},
       "test.constraints.json");
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   Evaluation before = Evaluate(scene, room, set);
   ASSERT_TRUE(before.t1_all_pass());
   const CheckResult out_of_reach = ResultOf(before, "reach");
@@ -529,7 +577,7 @@ TEST(Solver, AChairPushedThroughItsDesksMonitorsEndsInAShallowTuck) {
   c.scene = SceneFromJson(scene, "test.scene.json");
   c.room = BuildRoom(c.scene, "test.scene.json");
   c.set = base.set;
-  BindToScene(c.set, c.scene);
+  BindToScene(&c.set, c.scene);
   Evaluation before = Evaluate(c.scene, c.room, c.set);
   ASSERT_TRUE(HygieneResult(before, "overlap").fail()) << "the draft's tuck is too deep";
   SolveOptions opt;
@@ -583,7 +631,7 @@ TEST(Solver, SpareRoomT1PassesInEveryMode) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
   ConstraintSet set = LoadConstraints(Source("examples/spare_room/constraints.json"));
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   SolveOptions opt;
   opt.time_limit_s = 30;
   SolveResult r = SolveLayout(scene, room, set, opt);
@@ -634,7 +682,7 @@ TEST(Solver, SameSeedSameSceneWhateverTheThreadCount) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
   ConstraintSet set = LoadConstraints(Source("examples/spare_room/constraints.json"));
-  BindToScene(set, scene);
+  BindToScene(&set, scene);
   SolveOptions opt;
   opt.seed = 3;
   opt.time_limit_s = 1e6;  // a time limit would make the result depend on speed
