@@ -18,6 +18,17 @@ ParamValue PersonaParam(const Constraint& c, const CheckContext& ctx, const std:
 }
 bool IsSeat(const std::string& category) { return category == "chair" || category == "sofa"; }
 bool IsWorkSurface(const std::string& category) { return category == "desk" || category == "table" || category == "counter"; }
+
+// A seat's height from its box when nothing declares it: a stool, bench or
+// ottoman is sat on at its top; a seat with a back at half its height, at
+// most a standard 0.47 m (a 0.55 m child's chair 0.28, an office chair 0.47),
+// and a bar or counter chair at 0.72 of it.
+double EstimatedSeatHeight(const std::string& name, double height) {
+  auto has = [&](const char* w) { return name.find(w) != std::string::npos; };
+  if (has("stool") || has("bench") || has("ottoman") || has("pouf") || has("pouffe")) return height;
+  if (has("bar_") || has("counter_")) return 0.72 * height;
+  return std::min(0.5 * height, 0.47);
+}
 }  // namespace
 
 CheckResult CheckReach(const Constraint& c, const CheckContext& ctx) {
@@ -58,7 +69,7 @@ CheckResult CheckBodyFit(const Constraint& c, const CheckContext& ctx) {
     std::string source;
     if (IsSeat(it.category)) {
       // The item's own seat height when it declares one (extension), else
-      // the constraint's, else a standard 0.45 m seat (reported as estimated).
+      // the constraint's, else estimated from its box (reported as such).
       if (it.extra.contains("seat_height_m") && it.extra["seat_height_m"].is_number()) {
         h = it.extra["seat_height_m"].get<double>();
         source = "declared";
@@ -66,7 +77,7 @@ CheckResult CheckBodyFit(const Constraint& c, const CheckContext& ctx) {
         h = c.Num("seat_height_m");
         source = "constraint";
       } else {
-        h = std::min(0.45, g.top - g.bottom);
+        h = EstimatedSeatHeight(it.name, g.top - g.bottom);
         source = "estimated";
       }
       want = seat;

@@ -39,6 +39,9 @@ struct StructureElement {
   std::optional<std::string> color;
   std::vector<WallHole> holes;
   bool has_holes_key = false;
+  // A floor or ceiling's location and dimensions are optional; written back
+  // when the file gave them (a reader of the paper's files expects them).
+  bool has_location_key = false, has_dimensions_key = false;
   // Doors.
   std::optional<DoorSwing> swing;
   std::optional<Hinge> hinge;
@@ -61,6 +64,7 @@ struct Placement {
 struct ItemState {
   std::optional<Eigen::Vector3d> dimensions;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // item-local frame
+  bool has_offset_key = false;  // written back when given, zero or not
   nlohmann::json extra = nlohmann::json::object();
 };
 

@@ -141,6 +141,8 @@ StructureElement ParseStructure(const JsonView& v) {
              ") or start the name with one of them");
   }
   bool needs_box = e.kind != StructureKind::kFloor && e.kind != StructureKind::kCeiling;
+  e.has_location_key = v.Has("location");
+  e.has_dimensions_key = v.Has("dimensions");
   if (v.Has("location")) e.location = v.At("location").Vec3();
   else if (needs_box) v.Fail("missing required key \"location\"");
   if (v.Has("dimensions")) {
@@ -248,7 +250,8 @@ Item ParseItem(const JsonView& v) {
       one.ExpectObject();
       ItemState st;
       if (one.Has("dimensions")) st.dimensions = one.At("dimensions").PositiveVec3();
-      if (one.Has("offset")) st.offset = one.At("offset").Vec3();
+      st.has_offset_key = one.Has("offset");
+      if (st.has_offset_key) st.offset = one.At("offset").Vec3();
       st.extra = CollectExtra(one.json(), {"dimensions", "offset"});
       it.states[s.key()] = st;
     }
@@ -351,8 +354,8 @@ Json SceneToJson(const Scene& scene) {
     o["name"] = e.name;
     if (e.kind_explicit) o["type"] = ToString(e.kind);
     bool boxed = e.kind != StructureKind::kFloor && e.kind != StructureKind::kCeiling;
-    if (boxed || !e.location.isZero()) o["location"] = Vec3ToJson(e.location);
-    if (boxed || !e.dimensions.isZero()) o["dimensions"] = Vec3ToJson(e.dimensions);
+    if (boxed || e.has_location_key || !e.location.isZero()) o["location"] = Vec3ToJson(e.location);
+    if (boxed || e.has_dimensions_key || !e.dimensions.isZero()) o["dimensions"] = Vec3ToJson(e.dimensions);
     if (e.facing) o["facing"] = FacingToJson(*e.facing);
     if (e.color) o["color"] = *e.color;
     if (e.has_holes_key || !e.holes.empty()) {
@@ -393,7 +396,7 @@ Json SceneToJson(const Scene& scene) {
       for (const auto& [name, s] : it.states) {
         Json sj = s.extra;
         if (s.dimensions) sj["dimensions"] = Vec3ToJson(*s.dimensions);
-        if (!s.offset.isZero()) sj["offset"] = Vec3ToJson(s.offset);
+        if (s.has_offset_key || !s.offset.isZero()) sj["offset"] = Vec3ToJson(s.offset);
         st[name] = sj;
       }
       o["states"] = st;

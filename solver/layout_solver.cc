@@ -477,10 +477,13 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   // checks); a round is not begun when the last one would not fit before then.
   double search_deadline = Seconds(s.start) + 0.7 * std::max(0.0, opt.time_limit_s - Seconds(s.start));
   double round_s = 0;
-  // The moves aim at the lowest failing tier from `focus` on; after a third
-  // of the idle rounds without an accepted move there, at the next tier that
-  // fails: a failure no move mends (a fixed fridge facing a wall, a sofa bed
-  // too large for the room) must not keep the tiers below from the search.
+  // The moves aim at the lowest failing tier from `focus` on. A T1 failure
+  // no move mends (a counter through the wall, its neighbours in the way)
+  // must not keep the other tiers from the search: after a third of the
+  // idle rounds aimed at T1 without an accepted move, the moves aim below
+  // it (and the candidates are solved for every tier) until one is
+  // accepted. Lower tiers keep the aim: moving on from a stalled tier 2
+  // gained tiers 3 and 4 over the examples but cost tier 2 seven passes.
   int focus = 1, focus_idle = 0;
   const int focus_rounds = std::max(1, opt.search_rounds / 3);
   for (int round = 0, idle = 0; idle < opt.search_rounds && round < 10 * opt.search_rounds && !s.OutOfTime() &&
@@ -555,10 +558,10 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     }
     result.search_trials += int(moves.size());
     idle = pick >= 0 ? 0 : idle + 1;
-    focus_idle = pick >= 0 ? 0 : focus_idle + 1;
+    focus_idle = pick >= 0 || aimed_at != 1 ? 0 : focus_idle + 1;
     if (pick >= 0) focus = 1;
     else if (focus_idle >= focus_rounds) {
-      focus = aimed_at + 1;
+      focus = 2;
       focus_idle = 0;
     }
     if (pick >= 0) {

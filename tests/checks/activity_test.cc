@@ -221,6 +221,23 @@ TEST(BodyFit, DeskTooHighFails) {
   EXPECT_THAT(r.offenders, ElementsAre("desk"));
 }
 
+// Undeclared seat heights come from the box: half a chair's height (at most
+// 0.47), a stool's top.
+TEST(BodyFit, SeatHeightsAreEstimatedFromTheBox) {
+  Json scene = SceneJson(Room4(), Json::array({With(Floor("kid_chair", 0, 0, 0.4, 0.4, 0.56, 0), "category", "chair"),
+                                               With(Floor("step_stool", 1, 0, 0.4, 0.4, 0.3, 0), "category", "chair"),
+                                               With(Floor("armchair", -1, 0, 0.8, 0.8, 1.1, 0), "category", "chair")}));
+  CheckResult r = CheckOne(scene, K("body_fit", "E4", {{"targets", {"kid_chair", "step_stool", "armchair"}}, {"persona", "owner"}}),
+                           People());
+  ASSERT_EQ(r.data["items"].size(), 3u);
+  EXPECT_NEAR(r.data["items"][0]["height_m"].get<double>(), 0.28, 1e-9);
+  EXPECT_NEAR(r.data["items"][1]["height_m"].get<double>(), 0.3, 1e-9);
+  EXPECT_NEAR(r.data["items"][2]["height_m"].get<double>(), 0.47, 1e-9);
+  EXPECT_EQ(r.data["items"][0]["source"], "estimated");
+  // The adult range 0.406 .. 0.483: the armchair fits, the child's seat and the stool do not.
+  EXPECT_THAT(r.offenders, UnorderedElementsAre("kid_chair", "step_stool"));
+}
+
 TEST(BodyFit, NothingToFitIsSkipped) {
   CheckResult r = CheckOne(SeatAndDesk(0.74), K("body_fit", "E4", {{"targets", "lamp"}}), People());
   EXPECT_EQ(r.status, CheckStatus::kSkipped);

@@ -197,6 +197,22 @@ TEST(SceneRoundTrip, OptionalAdditions) {
   EXPECT_EQ(b.FindItem("sofa_bed")->states.at("deployed").extra.at("label"), "bed");
 }
 
+// Keys a file gave at their default values are written back: a floor
+// centred on the origin keeps its `location`, a state its zero `offset`
+// (readers of the paper's files index them).
+TEST(SceneRoundTrip, DefaultValuedKeysStayWritten) {
+  Json j = ReadJsonFile(SourcePath("examples/spare_room/scene.json"));
+  for (auto& e : j["room_structure"])
+    if (e["name"] == "floor") e["location"] = {0.0, 0.0, 0.0};
+  for (auto& it : j["furniture"])
+    if (it["name"] == "sofa_bed") it["states"]["deployed"]["offset"] = {0.0, 0.0, 0.0};
+  Json out = SceneToJson(SceneFromJson(j, "in"));
+  for (const auto& e : out["room_structure"])
+    if (e["name"] == "floor") EXPECT_EQ(e["location"], Json({0.0, 0.0, 0.0}));
+  for (const auto& it : out["furniture"])
+    if (it["name"] == "sofa_bed") EXPECT_EQ(it["states"]["deployed"]["offset"], Json({0.0, 0.0, 0.0}));
+}
+
 TEST(SceneRoundTrip, ThroughAFileOnDisk) {
   Scene a = LoadScene(FixturePath("paper_room.scene.json"));
   const std::string path = ::testing::TempDir() + "/f2s_scene_roundtrip.json";
