@@ -162,6 +162,8 @@ void BestWallFit(const CheckContext& ctx, int item, const std::string& wall_name
         if (!wall_name.empty() && w.name != wall_name) continue;
         double d, a;
         WallFit(box, facing, w, sign, &d, &a);
+        // Backed onto a radiator on that wall: against the wall.
+        d = std::max(0.0, d - ctx.room.RadiatorSetback(w, box, sign, g.bottom, g.top));
         // Rank by distance, angles breaking ties: the wall it stands against.
         if (d + 0.01 * a < *best_dist + 0.01 * *best_angle) {
           *best_dist = d;

@@ -414,4 +414,27 @@ void ValidateItemsAgainstRoom(const Scene& scene, const RoomModel& room, const s
   }
 }
 
+double RoomModel::RadiatorSetback(const WallInfo& w, const Box& box, double back_sign, double bottom, double top) const {
+  // The item's back edge as an interval along the wall.
+  Vec2 c0 = box.pose.ToWorld(-box.half_w, back_sign * box.half_d), c1 = box.pose.ToWorld(box.half_w, back_sign * box.half_d);
+  double a0 = (c0 - w.start).dot(w.u_axis), a1 = (c1 - w.start).dot(w.u_axis);
+  double lo = std::min(a0, a1), hi = std::max(a0, a1);
+  double setback = 0;
+  for (const HeatSource& h : heat_sources) {
+    if (h.vent || std::min(top, h.top) - std::max(bottom, h.bottom) <= 1e-4) continue;
+    // On this wall: its box reaches the wall's face.
+    double near = 1e9, far = -1e9, r0 = 1e9, r1 = -1e9;
+    for (const Vec2& q : h.footprint.Corners()) {
+      double off = (q - w.start).dot(w.normal), along = (q - w.start).dot(w.u_axis);
+      near = std::min(near, off);
+      far = std::max(far, off);
+      r0 = std::min(r0, along);
+      r1 = std::max(r1, along);
+    }
+    if (near > 0.02 || far <= 0 || std::min(hi, r1) - std::max(lo, r0) <= 0.01) continue;
+    setback = std::max(setback, far);
+  }
+  return setback;
+}
+
 }  // namespace f2s

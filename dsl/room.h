@@ -69,6 +69,11 @@ struct RoomModel {
   Vec2 HingePoint(const Opening& o) const;
   // Index of the wall nearest a floor point (by inner-face segment).
   int NearestWall(const Vec2& p, double* distance = nullptr) const;
+  // How far a radiator on wall `w` stands out behind the back of `box`
+  // (the side at back_sign -1 back, +1 front) where it meets the item's
+  // height range [bottom, top]; 0 without one. Against such a radiator an
+  // item is against the wall (docs/format.md, `against_wall`).
+  double RadiatorSetback(const WallInfo& w, const Box& box, double back_sign, double bottom, double top) const;
 };
 
 // Throws InputError (with `file`) for structure that cannot make a room.

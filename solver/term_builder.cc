@@ -193,6 +193,8 @@ struct Builder {
       }
     }
     if (!bw) return;
+    // A radiator behind the back moves the wall out by its depth.
+    gap += room.RadiatorSetback(*bw, g.box, best_sign, g.bottom, g.top);
     Add(WallAttachCost::Create(Shape(i), bw->start, bw->normal, FacingToYaw(bw->facing), gap, best_sign, angle_weight),
         {Slot(i)});
   }

@@ -151,6 +151,20 @@ TEST(NoOverlap, ItemsStayClearOfRadiatorsIn3D) {
   EXPECT_TRUE(clear.pass()) << clear.detail;
 }
 
+// Against a radiator is against the wall: the desk standing on its front
+// face passes a 0.05 m gap; beside it, the same 0.1 m is a gap.
+TEST(AgainstWall, BackedOntoARadiatorIsAgainstTheWall) {
+  Json room = Room4(Json::array({OpeningEntry("radiator_n", "radiator", 0, -1.95, 1.0, 0.15, 0.75, 180)}));
+  Json desk = Floor("desk", 0.2, -1.55, 1.2, 0.6, 0.75);  // back at z = -1.85, on the radiator's front -1.9 + 0.05
+  CheckResult r = CheckOne(SceneJson(room, Json::array({desk})), C("against_wall", "S2", {{"targets", "desk"}, {"gap_m", 0.06}}));
+  EXPECT_TRUE(r.pass()) << r.detail;
+  EXPECT_NEAR(r.measured, 0.05, 1e-9);
+  desk["location"][0] = 1.3;  // x in [0.7, 1.9]: clear of the radiator's [-0.5, 0.5]
+  CheckResult beside = CheckOne(SceneJson(room, Json::array({desk})), C("against_wall", "S2", {{"targets", "desk"}, {"gap_m", 0.06}}));
+  EXPECT_TRUE(beside.fail());
+  EXPECT_NEAR(beside.measured, 0.15, 1e-9);
+}
+
 TEST(NoOverlap, AnAllowedTuckHasADepthAndStaysClearOfWhatStandsOnThePartner) {
   // The desk spans z -1.9 .. -1.3; the chair (0.5 deep) at z -1.45 goes in
   // 0.4: past half its depth (0.25) by 0.15. The monitor on the desk spans
