@@ -199,9 +199,16 @@ RoomModel BuildRoom(const Scene& scene, const std::string& file) {
     throw InputError(file, floor && floor->polygon ? StructPtr(floor_index) + "/polygon" : "/room_structure",
                      problem);
   size_t reflex = room.floor.ReflexVertices().size();
-  room.shape = room.floor.size() == 4 && reflex == 0 ? "rectangle"
-               : room.floor.size() == 6 && reflex == 1 ? "L-shape"
-                                                       : "polygon";
+  // Square corners or not: a trapezoid is a quadrilateral, not a rectangle.
+  bool square = true;
+  for (size_t k = 0; k < room.floor.size(); ++k) {
+    const auto& v = room.floor.vertices();
+    Vec2 a = v[(k + 1) % v.size()] - v[k], b = v[(k + 2) % v.size()] - v[(k + 1) % v.size()];
+    square = square && std::fabs(a.normalized().dot(b.normalized())) < 1e-6;
+  }
+  room.shape = room.floor.size() == 4 && reflex == 0 ? (square ? "rectangle" : "quadrilateral")
+               : room.floor.size() == 6 && reflex == 1 && square ? "L-shape"
+                                                                 : "polygon";
 
   // Each wall's facing must point into the room.
   if (!(floor && floor->polygon)) {

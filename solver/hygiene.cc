@@ -11,6 +11,8 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
   Json constraints = Json::parse(R"([
       {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap",
        "rule": "no two footprints overlap beyond the tucks the file allows"},
+      {"id": "hygiene-inside", "criterion": "S1", "tier": 1, "kind": "inside_room",
+       "rule": "every footprint inside the floor, also where an item moves in every mode and no mode checks its base pose"},
       {"id": "hygiene-reach-0.52", "criterion": "E1", "tier": 2, "kind": "reachable", "min_width_m": 0.52,
        "rule": "every floor item's use side reachable from the entry at 0.52 m"},
       {"id": "hygiene-no-tuck", "criterion": "S1", "tier": 3, "kind": "no_overlap",

@@ -1,7 +1,9 @@
 #pragma once
 // solver/hygiene: what no constraint file has to ask for but every layout
 // metric measures (metrics/layout_metrics.h): no two items overlapping
-// beyond the tucks the file allows; every floor item's use side reachable
+// beyond the tucks the file allows, and every footprint inside the floor
+// (the base pose of an item every mode moves is checked by no mode, yet it
+// is the `location` an evaluator reads); every floor item's use side reachable
 // from the entry by a 0.52 m disc; no overlap at all, the tucked chairs
 // included (an evaluator counts box overlaps; the paper lets a chair tuck,
 // it does not ask it to); every spot of the floor a 0.5 m disc fits in

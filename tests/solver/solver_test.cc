@@ -290,6 +290,28 @@ TEST(Solver, AT1FailureNoMoveCanMendLeavesTheOtherTiersToTheSearch) {
   for (const auto& it : r.scene.furniture) EXPECT_EQ(it.facing, std::round(it.facing));
 }
 
+// An item every mode moves has a base pose no mode checks; the solved
+// scene's base geometry (what an evaluator reads) still keeps it inside
+// (reachable as drafted, nothing else would move it).
+TEST(Solver, TheBasePoseOfAnItemEveryModeMovesStaysInside) {
+  Case c = MakeCase(4.0, 3.5, {{"bed", -1.0, -0.6, 1.4, 2.0, 180}, {"toy_box", 1.95, 0.5, 0.6, 0.4, 270}}, BasicConstraints());
+  c.set = ParseConstraints({{"format", "function2scene/constraints@1"},
+                            {"modes", Json::array({{{"id", "play"}, {"moves", Json::array({"toy_box"})}},
+                                                   {{"id", "sleep"}, {"moves", Json::array({"toy_box"})}}})},
+                            {"constraints", BasicConstraints()}},
+                           "test.constraints.json");
+  BindToScene(&c.set, c.scene);
+  auto base_outside = [&](const Scene& s) {
+    return BoxOutsideDepth(ItemGeometry(s, 1, Mode{}).box, c.room.floor);
+  };
+  ASSERT_GT(base_outside(c.scene), 0.1);  // 0.15 through the east wall, its front to the room
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_LE(base_outside(r.scene), 0.01);
+}
+
 // A cluster moved as one keeps every member where it was relative to the
 // anchor (distance and relative bearing); a relocated or re-walled group
 // lands inside the floor touching nothing outside it.
