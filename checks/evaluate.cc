@@ -1,5 +1,6 @@
 #include "checks/evaluate.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "checks/check_util.h"
@@ -61,7 +62,7 @@ Evaluation Evaluate(const Scene& scene, const RoomModel& room, const ConstraintS
   for (int tier = 1; tier <= 6; ++tier) {
     for (size_t k = 0; k < slots.size(); ++k) {
       const Constraint& c = *slots[k].c;
-      if (c.tier != tier) continue;
+      if (std::clamp(c.tier, 1, 6) != tier) continue;  // (the loader keeps tiers in 1..6)
       const CheckContext& ctx = *modes[slots[k].mode].ctx;
       CheckFn fn = FindCheck(c.kind);
       CheckResult r;

@@ -9,6 +9,8 @@
 // ceres::Jet can flow through.
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 namespace f2s {
@@ -51,13 +53,16 @@ inline double DirToBearing(const Vec2& d) { return NormalizeBearing(RadToDeg(std
 // std::sin give, so results do not change.
 struct CosSinValue { double c, s; };
 inline CosSinValue CachedCosSin(double a) {
-  thread_local double key[4] = {NAN, NAN, NAN, NAN};
-  thread_local CosSinValue value[4];
+  // Keyed on the bits: -0.0 == 0.0, but sin(-0.0) is -0.0.
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  thread_local std::uint64_t key[4] = {~0ull, ~0ull, ~0ull, ~0ull};  // a NaN nobody asks for
+  thread_local CosSinValue value[4] = {{NAN, NAN}, {NAN, NAN}, {NAN, NAN}, {NAN, NAN}};
   thread_local unsigned next = 0;
   for (int i = 0; i < 4; ++i)
-    if (key[i] == a) return value[i];
+    if (key[i] == bits) return value[i];
   unsigned k = next++ & 3u;
-  key[k] = a;
+  key[k] = bits;
   value[k] = {std::cos(a), std::sin(a)};
   return value[k];
 }
