@@ -113,7 +113,7 @@ CheckResult CheckNoOverlap(const Constraint& c, const CheckContext& ctx) {
     const ItemGeom& a = ctx.layout.items[i];
     if (a.overlap_exempt || ctx.scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
     for (const HeatSource& h : ctx.room.heat_sources) {
-      if (h.vent || std::min(a.top, h.top) - std::max(a.bottom, h.bottom) <= 1e-4) continue;
+      if (!h.SolidAcross(a.bottom, a.top)) continue;
       double d = BoxBoxPenetration(a.box, h.footprint) + margin;
       if (d > kContactTolerance) {
         AddOffender(&r, ctx.Name(i));

@@ -428,7 +428,7 @@ double RoomModel::RadiatorSetback(const WallInfo& w, const Box& box, double back
   double lo = std::min(a0, a1), hi = std::max(a0, a1);
   double setback = 0;
   for (const HeatSource& h : heat_sources) {
-    if (h.vent || std::min(top, h.top) - std::max(bottom, h.bottom) <= 1e-4) continue;
+    if (!h.SolidAcross(bottom, top)) continue;
     // On this wall: its box reaches the wall's face.
     double near = 1e9, far = -1e9, r0 = 1e9, r1 = -1e9;
     for (const Vec2& q : h.footprint.Corners()) {

@@ -2,6 +2,7 @@
 // Geometry derived from a scene's room structure: the floor polygon from the
 // walls' inner faces, the walls as segments, the openings each on its wall
 // (doors with hinge and swing), heat sources. Built once per scene.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct HeatSource {
   bool vent = false;         // vents blow; radiators also obstruct low
   Box footprint;
   double bottom = 0, top = 0;
+  // A radiator is solid: it overlaps, in height, an item spanning
+  // [lo, hi] by more than `tol` (vents are openings, never in the way).
+  bool SolidAcross(double lo, double hi, double tol = 1e-4) const {
+    return !vent && std::min(hi, top) - std::max(lo, bottom) > tol;
+  }
 };
 
 struct RoomModel {

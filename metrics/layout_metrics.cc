@@ -57,9 +57,8 @@ LayoutMetrics ComputeLayoutMetrics(const Scene& scene, const RoomModel& room, co
     }
     // A radiator is as solid as a chest (vents are openings, not boxes).
     for (const HeatSource& h : room.heat_sources) {
-      if (h.vent) continue;
+      if (!h.SolidAcross(a.bottom, a.top, tol)) continue;
       double vertical = std::min(a.top, h.top) - std::max(a.bottom, h.bottom);
-      if (vertical <= tol) continue;
       double horizontal = ConvexPenetration(Corners(a.box), Corners(h.footprint));
       if (horizontal > tol) m.collisions.push_back({scene.furniture[i].name, h.name, std::min(vertical, horizontal)});
     }

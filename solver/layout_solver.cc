@@ -499,8 +499,9 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if (moves.empty()) break;
     std::vector<Scene> trials(moves.size());
     std::vector<Evaluation> evals(moves.size());
-    // While T1 fails it decides every comparison: candidates are solved for
-    // T1 alone (the soft tiers' pull broke T1 further in crowded rooms).
+    // While the moves aim at a failing T1 it decides every comparison:
+    // candidates are solved for T1 alone (the soft tiers' pull broke T1
+    // further in crowded rooms).
     const bool t1_only = best_eval.tiers[1].failed > 0 && aimed_at == 1;
     auto run = [&](size_t k) {
       // A candidate begun past the time limit is the incumbent (never better):
@@ -559,12 +560,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     result.search_trials += int(moves.size());
     idle = pick >= 0 ? 0 : idle + 1;
     focus_idle = pick >= 0 || aimed_at != 1 ? 0 : focus_idle + 1;
-    if (pick >= 0) focus = 1;
-    else if (focus_idle >= focus_rounds) {
+    if (focus_idle >= focus_rounds) {
       focus = 2;
       focus_idle = 0;
     }
     if (pick >= 0) {
+      focus = 1;
       best = trials[pick];
       best_eval = evals[pick];
       best_score = pick_score;

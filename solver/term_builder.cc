@@ -142,7 +142,7 @@ struct Builder {
       const ItemGeom& a = layout->items[i];
       if (a.overlap_exempt || scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
       for (const HeatSource& h : room.heat_sources) {
-        if (h.vent || std::min(a.top, h.top) - std::max(a.bottom, h.bottom) <= 1e-4) continue;
+        if (!h.SolidAcross(a.bottom, a.top)) continue;
         if (!Near(h.footprint.pose.center(), std::hypot(h.footprint.half_w, h.footprint.half_d), i)) continue;
         auto c = h.footprint.Corners();
         Add(BoxPolygonOverlapCost::Create(Shape(i), {c[0], c[1], c[2], c[3]}, opt.hard_margin + con->Num("margin_m")),
