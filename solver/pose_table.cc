@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/top_arrangement.h"
+
 namespace f2s {
 
 namespace {
@@ -22,6 +24,7 @@ std::array<double, 3> PoseOf(const Item& it) { return {it.location.x(), it.locat
 
 std::vector<BoxShape> SupportRelatives(const Scene& scene) {
   std::vector<BoxShape> rel(scene.furniture.size());
+  std::vector<int> root(scene.furniture.size());
   for (size_t i = 0; i < scene.furniture.size(); ++i) {
     const Item& it = scene.furniture[i];
     BoxShape s;
@@ -32,14 +35,14 @@ std::vector<BoxShape> SupportRelatives(const Scene& scene) {
       const Item& root = scene.furniture[r];
       Pose2<double> rp = PoseFromFacing(root.location.x(), root.location.z(), root.facing);
       Vec2 local = rp.ToLocal(Vec2(it.location.x(), it.location.z()));
-      // Keep the centre over the root's top.
-      double mx = std::max(0.0, 0.5 * root.dimensions.x() - 0.05), mz = std::max(0.0, 0.5 * root.dimensions.z() - 0.05);
-      s.ox = std::clamp(local.x(), -mx, mx);
-      s.oz = std::clamp(local.y(), -mz, mz);
+      s.ox = local.x();
+      s.oz = local.y();
       s.dyaw = FacingToYaw(it.facing) - rp.phi;
     }
     rel[i] = s;
+    root[i] = r;
   }
+  ArrangeOnTops(scene, root, &rel);
   return rel;
 }
 

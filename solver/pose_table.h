@@ -24,8 +24,9 @@ struct PoseSlot {
 };
 
 // Where every `on:` item sits on its support root (its local offset and yaw
-// there), taken once from the input: an item whose centre is off its
-// parent's top is brought onto it. Discrete moves and restarts move roots;
+// there), taken once from the input and mended by ArrangeOnTops
+// (solver/top_arrangement.h): inside its parent's top, clear of the items
+// beside it. Discrete moves and restarts move roots;
 // ReattachChildren puts the children back where they belong.
 std::vector<BoxShape> SupportRelatives(const Scene& scene);
 void ReattachChildren(Scene* scene, const std::vector<BoxShape>& relatives);

@@ -267,6 +267,42 @@ TEST(Solver, AChestOverARadiatorIsMovedOffIt) {
   EXPECT_LE(BoxBoxPenetration(g.box, room.heat_sources[0].footprint), 0.01);
 }
 
+// Items on a desk have no variables of their own: a laptop dropped onto the
+// monitor and a lamp hanging half off the desk's edge are set apart, inside
+// the top, before solving, and stay so wherever the desk goes.
+TEST(Solver, ItemsSharingATopAreSetApartOnIt) {
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "support"}, {"criterion", "S2"}, {"kind", "supported"}});
+  Case c = MakeCase(4.0, 3.5, {{"desk", 2.0, -1.2, 1.4, 0.7, 180}}, cons, 1.2);
+  Json on = Json::array({{{"name", "monitor"}, {"location", {1.9, 1.0, -1.3}}, {"dimensions", {0.6, 0.4, 0.2}}},
+                         {{"name", "laptop"}, {"location", {2.0, 0.815, -1.25}}, {"dimensions", {0.35, 0.03, 0.25}}},
+                         {{"name", "desk_lamp"}, {"location", {2.7, 1.05, -1.0}}, {"dimensions", {0.2, 0.5, 0.2}}}});
+  Json scene = SceneToJson(c.scene);
+  for (auto& it : on) {
+    it["orientation"] = "directional";
+    it["facing"] = 180;
+    it["placement"] = "on:desk";
+    scene["furniture"].push_back(it);
+  }
+  c.scene = SceneFromJson(scene, "test.scene.json");
+  BindToScene(&c.set, c.scene);
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(ResultOf(before, "in").fail());  // the desk is through the east wall
+  ASSERT_TRUE(ResultOf(before, "support").fail()) << ResultOf(before, "support").detail;
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(ResultOf(r.after, "support").pass()) << ResultOf(r.after, "support").detail;
+  const Mode& m = c.set.modes[0];
+  for (int a = 1; a <= 3; ++a)
+    for (int b = a + 1; b <= 3; ++b) {
+      ItemGeom ga = ItemGeometry(r.scene, a, m), gb = ItemGeometry(r.scene, b, m);
+      if (std::min(ga.top, gb.top) <= std::max(ga.bottom, gb.bottom)) continue;  // apart in height
+      EXPECT_LE(BoxBoxPenetration(ga.box, gb.box), 1e-6) << r.scene.furniture[a].name << " / " << r.scene.furniture[b].name;
+    }
+}
+
 // A T1 failure no move can mend (a fixed counter through the wall) does not
 // keep the search from the other tiers: the chair turned from its table is
 // turned back.
