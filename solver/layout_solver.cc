@@ -740,28 +740,41 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
         std::to_string(Seconds(s.start)).substr(0, 5) + " s");
   // Whole-degree facings always (the format's facings are integers; a
   // solved scene with 179.567 is not a file every reader takes). A rounding
-  // that costs anything gets a short polish of T1 alone and of every tier,
-  // each rounded again, and the best of the three is kept, unless even that
-  // is worse than the input, which is then returned as it came.
+  // that costs anything gets a short polish of T1 alone, of every tier, and
+  // (after the hygiene stage) of every tier with the hygiene goals' terms,
+  // each rounded again; the best is kept, by the hygiene stage's order when
+  // it ran (a polish of the file's terms alone pulled a chair the stage had
+  // drawn out back under its desk), unless even that is worse than the
+  // input, which is then returned as it came.
   ReattachChildren(&best, s.relatives);
+  const ConstraintSet final_hygiene_terms = hygiene_on ? GoalsThroughFirstFailing(hygiene, best_hyg) : ConstraintSet{};
+  auto final_score = [&](const Scene& sc, const Evaluation& e) {
+    return std::make_pair(TierScore::Of(e), hygiene_on ? TierScore::HygieneOf(hygiene_eval(sc)) : TierScore{});
+  };
+  auto final_better = [&](const std::pair<TierScore, TierScore>& a, const std::pair<TierScore, TierScore>& b) {
+    return hygiene_on ? HygieneOrderBetter(a.first, a.second, b.first, b.second, rank, kHygieneCirculationTiers, kHygieneTiers)
+                      : a.first.BetterThan(b.first);
+  };
   Scene rounded = best;
   s.Finalize(&rounded);
   Evaluation re = s.Eval(rounded);
-  TierScore rs = TierScore::Of(re);
-  if (best_score.BetterThan(rs))
-    for (int tier : {1, 6}) {
+  auto rs_pair = final_score(rounded, re);
+  const auto best_pair = std::make_pair(best_score, hygiene_on ? TierScore::HygieneOf(best_hyg) : TierScore{});
+  if (final_better(best_pair, rs_pair))
+    for (int variant = 0; variant < (hygiene_on ? 3 : 2); ++variant) {
       Scene polished = rounded;
-      s.SolveOnce(&polished, tier, 0, 50);
+      s.SolveWith(&polished, variant == 0 ? 1 : 6, 0, 50, &s.rho, &result.trace, variant == 2 ? &final_hygiene_terms : nullptr);
       ReattachChildren(&polished, s.relatives);
       s.Finalize(&polished);
       Evaluation pe = s.Eval(polished);
-      TierScore ps = TierScore::Of(pe);
-      if (ps.BetterThan(rs)) {
+      auto ps_pair = final_score(polished, pe);
+      if (final_better(ps_pair, rs_pair)) {
         rounded = std::move(polished);
         re = std::move(pe);
-        rs = ps;
+        rs_pair = ps_pair;
       }
     }
+  const TierScore rs = rs_pair.first;
   if (TierScore::Of(result.before).BetterThan(rs)) {
     best = input;
     best_eval = result.before;

@@ -685,6 +685,26 @@ TEST(Solver, HygieneRemovesAPocketNoConstraintAsksAbout) {
       << HygieneResult(r.hygiene_after, "hygiene-reach-0.52").detail;
 }
 
+// The last step rounds facings to whole degrees and polishes what that
+// cost; judged by the file's tiers alone, that polish pulled the office
+// chair the hygiene stage had drawn out back under its desk (a home office
+// written from the specs alone, bench/data/outside_rooms_2).
+TEST(Solver, TheLastPolishKeepsWhatTheHygieneStageWon) {
+  const std::string dir = Source("bench/data/outside_rooms_2/home_office/");
+  Scene scene = LoadScene(dir + "scene.json");
+  RoomModel room = BuildRoom(scene, "scene");
+  ConstraintSet set = LoadConstraints(dir + "constraints.json");
+  BindToScene(&set, scene);
+  SolveOptions opt;
+  opt.time_limit_s = 1000;  // ends by its rounds: the same scene on any machine
+  opt.search_rounds = 24;
+  SolveResult r = SolveLayout(scene, room, set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  ASSERT_FALSE(r.hygiene_after.results.empty());
+  for (const auto& h : r.hygiene_after.results)
+    if (h.id == "hygiene-no-tuck") EXPECT_TRUE(h.pass()) << h.detail;
+}
+
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
   Scene scene = LoadScene(Source("examples/spare_room/scene.json"));
   RoomModel room = BuildRoom(scene, "scene");
