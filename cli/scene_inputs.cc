@@ -1,5 +1,7 @@
 #include "cli/scene_inputs.h"
 
+#include <iostream>
+
 #include "dsl/constraints_io.h"
 #include "dsl/implicit_constraints.h"
 #include "dsl/scene_io.h"
@@ -13,6 +15,7 @@ Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_
   in.room = BuildRoom(in.scene, scene_path);
   if (!constraints_path.empty()) {
     in.constraints = LoadConstraints(constraints_path);
+    for (const auto& w : in.constraints->warnings) std::cerr << "f2s: warning: " << w << "\n";
     BindToScene(&*in.constraints, in.scene);
     if (implicit) AddImplicitConstraints(&*in.constraints);
   }

@@ -1,5 +1,5 @@
 // f2s solve SCENE CONSTRAINTS -o solved.json [--report r.json] [--seed N]
-//   [--threads N] [--time-limit S] [--hygiene-rank N] [--search-rounds N] [--search-radius M] [--free-yaw] [--trace trace.csv] [--on-interrupt save|discard]
+//   [--threads N] [--time-limit S] [--hygiene-rank N] [--search-rounds N] [--search-radius M] [--starts N] [--free-yaw] [--trace trace.csv] [--on-interrupt save|discard]
 #include <signal.h>
 #include <unistd.h>
 
@@ -80,6 +80,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     std::string on_interrupt = "discard";
     bool free_yaw = false;
     int search_rounds = SolveOptions{}.search_rounds;
+    int starts = 3;
     double search_radius = SolveOptions{}.search_radius_m;
   };
   auto o = std::make_shared<Opts>();
@@ -98,6 +99,10 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--search-rounds", o->search_rounds,
                   "search (and hygiene) rounds without an accepted move before the stage stops")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--starts", o->starts,
+                  "independent starts from the input, seeds N, N+1, ...; the best is kept (default 3; a start after "
+                  "the first begins only with the first one's time still left)")
+      ->check(CLI::Range(1, 100));
   cmd->add_option("--search-radius", o->search_radius,
                   "a search candidate's solve frees the moved items and those within this many metres of them "
                   "(default 1.0; negative: every item)");
@@ -121,6 +126,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     so.hygiene_rank = o->hygiene_rank;
     so.hold_square_yaw = !o->free_yaw;
     so.search_rounds = o->search_rounds;
+    so.starts = o->starts;
     so.search_radius_m = o->search_radius;
     so.cancel = &g_interrupted;
     // Loading is not interruptible (the default action ends it); the solve
@@ -150,7 +156,8 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
       PrintTierSummary(r.before, std::cerr);
       std::cerr << "after  ";
       PrintTierSummary(r.after, std::cerr);
-      std::cerr << "solved in " << Fmt(r.time_s, 3) << " s (" << r.restarts_used << " restarts)"
+      std::cerr << "solved in " << Fmt(r.time_s, 3) << " s (" << r.starts_run << (r.starts_run == 1 ? " start" : " starts")
+                << ", the kept one seed " << o->seed + unsigned(r.start_chosen) << "; " << r.restarts_used << " restarts)"
                 << (interrupted ? ", interrupted: best layout so far saved" : r.timed_out ? ", time limit reached" : "") << "\n";
     }
     *exit_code = r.after.t1_all_pass() ? kExitOk : kExitUnmet;

@@ -94,6 +94,9 @@ struct ConstraintSet {
   std::vector<Zone> zones;
   std::vector<Constraint> constraints;
   Json raw;
+  // What the parser ignored, each "file: at /pointer: why" (a free-text key
+  // in a constraint); the commands print them on stderr.
+  std::vector<std::string> warnings;
 
   const Persona* FindPersona(const std::string& id) const;
   const Activity* FindActivity(const std::string& id) const;

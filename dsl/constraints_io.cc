@@ -82,6 +82,38 @@ std::string CheckedId(const JsonView& v, std::set<std::string>* seen) {
   return id;
 }
 
+// A key the constraint's kind does not take that reads as a parameter
+// (another kind's, a unit suffix, a bound) is an error: a misspelt
+// `maximum_m` silently ignored would leave the constraint unbounded. Free
+// text under a key the spec does not name (`note`, `source`) is ignored
+// with a warning: the spec makes only unknown top-level keys and kinds
+// errors, and a file valid under it must load.
+bool ReadsAsParameter(const std::string& key) {
+  for (const auto& k : ConstraintKinds())
+    for (const auto& p : k.params)
+      if (p.name == key) return true;
+  auto ends = [&](const std::string& suffix) {
+    return key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (const char* u : {"_m", "_m2", "_deg", "_ratio", "_percent", "_s"})
+    if (ends(u)) return true;
+  for (const char* w : {"min", "max", "angle", "width", "depth", "height", "distance", "tier", "mode", "target"})
+    if (key.find(w) != std::string::npos) return true;
+  return false;
+}
+
+void CheckConstraintKeys(const JsonView& c, const std::vector<std::string>& accepted, const std::string& kind,
+                         std::vector<std::string>* warnings) {
+  c.ExpectObject();
+  for (auto it = c.json().begin(); it != c.json().end(); ++it) {
+    const std::string& k = it.key();
+    if ((!k.empty() && k[0] == '_') || std::find(accepted.begin(), accepted.end(), k) != accepted.end()) continue;
+    const std::string what = "unknown key \"" + k + "\" for kind \"" + kind + "\"";
+    if (ReadsAsParameter(k)) c.FailAt(k, what + "; accepted keys: " + JoinQuoted(accepted));
+    warnings->push_back(c.file() + ": at " + c.pointer() + "/" + k + ": " + what + " ignored (free text is kept under \"description\" or a \"_\" key)");
+  }
+}
+
 Persona ParsePersona(const JsonView& v) {
   v.ExpectKeys({"id", "body", "mobility", "height_m", "overrides", "description", "name"});
   Persona p;
@@ -332,7 +364,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     if (!spec) c.At("kind").Fail("unknown kind \"" + con.kind + "\"; accepted kinds: " + JoinQuoted(KindNames()));
     std::vector<std::string> keys = CommonConstraintFields();
     for (const auto& p : spec->params) keys.push_back(p.name);
-    c.ExpectKeys(keys);
+    CheckConstraintKeys(c, keys, con.kind, &set.warnings);
     con.criterion = c.At("criterion").String();
     if (DefaultTier(con.criterion) == 0)
       c.At("criterion").Fail("unknown criterion \"" + con.criterion + "\"; accepted: " + JoinQuoted(Criteria()));

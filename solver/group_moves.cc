@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dsl/resolve.h"
 #include "geometry/pose.h"
 #include "solver/move_util.h"
 
@@ -60,6 +61,45 @@ std::vector<int> ClusterGroup(const Scene& scene, const Cluster& cluster) {
   return group;
 }
 
+std::vector<std::vector<int>> MoveGroups(const Scene& scene, const ConstraintSet& set) {
+  std::vector<std::vector<int>> groups;
+  const int n = int(scene.furniture.size());
+  std::vector<char> clustered(n, 0);
+  for (const auto& c : set.clusters) {
+    std::vector<int> g = ClusterGroup(scene, c);
+    if (g.empty()) continue;
+    for (int i : g) clustered[i] = 1;
+    groups.push_back(std::move(g));
+  }
+  auto area = [&](int i) { return scene.furniture[i].dimensions.x() * scene.furniture[i].dimensions.z(); };
+  // Larger by area, ties to the lower index: the ties below never loop.
+  auto larger = [&](int i, int j) { return area(i) > area(j) || (area(i) == area(j) && i < j); };
+  std::vector<int> carrier(n, -1);  // the larger item each one rides with
+  for (const auto& c : set.constraints) {
+    if (c.kind != "near" || !c.HasNum("max_m") || c.Num("max_m") > 1.0 || !c.HasSel("a") || !c.HasSel("b")) continue;
+    for (int a : ResolveItems(c.Sel("a"), scene, set))
+      for (int b : ResolveItems(c.Sel("b"), scene, set)) {
+        a = RootItem(scene, a), b = RootItem(scene, b);
+        if (a == b || clustered[a] || clustered[b] || !FloorMovable(scene.furniture[a]) ||
+            !FloorMovable(scene.furniture[b]))
+          continue;
+        int small = larger(a, b) ? b : a, big = small == a ? b : a;
+        if (carrier[small] < 0 || larger(big, carrier[small])) carrier[small] = big;
+      }
+  }
+  std::vector<std::vector<int>> implied(n);
+  for (int i = 0; i < n; ++i) {
+    if (carrier[i] < 0) continue;
+    int top = i;
+    for (int guard = 0; carrier[top] >= 0 && guard < n; ++guard) top = carrier[top];
+    if (implied[top].empty()) implied[top].push_back(top);
+    implied[top].push_back(i);
+  }
+  for (auto& g : implied)
+    if (g.size() >= 2) groups.push_back(std::move(g));
+  return groups;
+}
+
 void PlaceGroup(Scene* scene, const std::vector<int>& group, double x, double z, double facing) {
   GroupPose g = PoseOf(*scene, group, x, z, facing);
   for (size_t k = 0; k < group.size(); ++k) PlaceItem(scene, group[k], g.at[k].x(), g.at[k].y(), g.facing[k]);
@@ -67,11 +107,8 @@ void PlaceGroup(Scene* scene, const std::vector<int>& group, double x, double z,
 
 std::vector<Move> ProposeGroupMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
                                     const std::vector<int>& items, std::mt19937* rng, int max_moves) {
-  std::vector<std::vector<int>> all, hit;
-  for (const auto& c : set.clusters) {
-    std::vector<int> g = ClusterGroup(scene, c);
-    if (g.empty()) continue;
-    all.push_back(g);
+  std::vector<std::vector<int>> all = MoveGroups(scene, set), hit;
+  for (const auto& g : all) {
     if (std::any_of(g.begin(), g.end(), [&](int i) { return std::find(items.begin(), items.end(), i) != items.end(); }))
       hit.push_back(g);
   }

@@ -20,6 +20,14 @@ namespace f2s {
 // Empty when the anchor is fixed or missing.
 std::vector<int> ClusterGroup(const Scene& scene, const Cluster& cluster);
 
+// Every group that moves as one: the file's clusters, then groups the file
+// implies without naming them: among the items no cluster holds, each one a
+// `near` constraint ties within 1 m of a larger one rides with it (a coffee
+// table with its sofa, a nightstand with its bed, its lamp with the
+// nightstand), the largest of each chain the anchor. A file need not
+// declare a cluster for a sofa to turn to its screen with its table.
+std::vector<std::vector<int>> MoveGroups(const Scene& scene, const ConstraintSet& set);
+
 // Places the group (group[0] the anchor) so that the anchor stands at
 // (x, z, facing) and every other member keeps its pose relative to it.
 void PlaceGroup(Scene* scene, const std::vector<int>& group, double x, double z, double facing);

@@ -317,9 +317,14 @@ struct Solver {
 
 }  // namespace
 
-SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
+namespace {
+
+// One start: the tiers, the search and the hygiene stage from the input,
+// against the time limit counted from `start`.
+SolveResult SolveOneStart(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt,
+                          Clock::time_point start) {
   SolveResult result;
-  Solver s{room, set, opt, Clock::now(), &result, SupportRelatives(input), {}};
+  Solver s{room, set, opt, start, &result, SupportRelatives(input), {}};
   std::mt19937 rng(opt.seed);
   result.before = s.Eval(input, /*for_report=*/true);
   Scene best = input;
@@ -790,6 +795,63 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   result.after = Evaluate(best, room, set);  // with paths, for the report
   result.time_s = Seconds(s.start);
   return result;
+}
+
+// Nothing left to win: every numeric constraint and every hygiene goal met.
+bool Flawless(const SolveResult& r) {
+  auto clean = [](const Evaluation& e) {
+    for (int t = 1; t <= 6; ++t)
+      if (e.tiers[t].failed > 0) return false;
+    return true;
+  };
+  return clean(r.after) && (r.hygiene_after.results.empty() || clean(r.hygiene_after));
+}
+
+// Start a against start b: by the hygiene stage's order where both ran it,
+// else by the file's tiers.
+bool StartBetter(const SolveResult& a, const SolveResult& b, int rank) {
+  const TierScore fa = TierScore::Of(a.after), fb = TierScore::Of(b.after);
+  if (a.hygiene_after.results.empty() || b.hygiene_after.results.empty()) return fa.BetterThan(fb);
+  return HygieneOrderBetter(fa, TierScore::HygieneOf(a.hygiene_after), fb, TierScore::HygieneOf(b.hygiene_after),
+                            std::clamp(rank, 0, 6), kHygieneCirculationTiers, kHygieneTiers);
+}
+
+}  // namespace
+
+SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
+  const Clock::time_point start = Clock::now();
+  SolveResult best = SolveOneStart(input, room, set, opt, start);
+  const double first_s = best.time_s;
+  int starts = 1, trials = best.search_trials, accepted = best.search_accepted, restarts = best.restarts_used;
+  bool timed_out = best.timed_out;
+  for (int k = 1; k < opt.starts && !Flawless(best); ++k) {
+    // Another start only where it can run its course: with at least the
+    // first one's time left (always, under a limit that does not bind, so
+    // the result still does not depend on the thread count).
+    if ((opt.cancel && opt.cancel->load()) || opt.time_limit_s - Seconds(start) < first_s) break;
+    SolveOptions o = opt;
+    o.seed = opt.seed + unsigned(k);
+    SolveResult r = SolveOneStart(input, room, set, o, start);
+    ++starts;
+    trials += r.search_trials;
+    accepted += r.search_accepted;
+    restarts += r.restarts_used;
+    timed_out = timed_out || r.timed_out;
+    if (opt.verbose)
+      std::cerr << "f2s solve: start " << k + 1 << " (seed " << o.seed << "): numeric passes " << r.after.numeric_passed()
+                << (StartBetter(r, best, opt.hygiene_rank) ? ", the best so far" : ", kept the earlier") << "\n";
+    if (StartBetter(r, best, opt.hygiene_rank)) {
+      best = std::move(r);
+      best.start_chosen = k;
+    }
+  }
+  best.starts_run = starts;
+  best.search_trials = trials;
+  best.search_accepted = accepted;
+  best.restarts_used = restarts;
+  best.timed_out = timed_out;
+  best.time_s = Seconds(start);
+  return best;
 }
 
 int DefaultSolverThreads() {

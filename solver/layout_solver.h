@@ -38,6 +38,12 @@ struct SolveOptions {
   // Items square to the room's walls keep their yaw in every Ceres solve:
   // only discrete moves (quarter turns, facing moves, square-up) turn them.
   bool hold_square_yaw = true;
+  // Independent starts from the input, with seeds seed, seed + 1, ...: the
+  // search is local, and its seed decides which layout a crowded room ends
+  // in. The best (by the hygiene stage's order) is kept. A start after the
+  // first begins only with at least the first one's time left, and none
+  // once a start meets every numeric constraint and hygiene goal.
+  int starts = 1;
   // Set (by a signal handler, another thread) to stop the solve at its next
   // time-limit check, as if the time were up: the result is the best layout
   // found so far, whole. Not owned; may be null.
@@ -71,6 +77,7 @@ struct SolveResult {
   Evaluation hygiene_before, hygiene_after;
   int hygiene_accepted = 0;
   bool timed_out = false;
+  int starts_run = 1, start_chosen = 0;  // SolveOptions::starts; the kept one's index (its seed: seed + index)
 };
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& options);

@@ -25,6 +25,7 @@ Json SolveReportJson(const SolveResult& r, const std::string& scene, const std::
           {"method", "solver"}, {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers},
           {"time_s", r.time_s}, {"restarts", r.restarts_used}, {"search_trials", r.search_trials},
           {"search_accepted", r.search_accepted}, {"timed_out", r.timed_out},
+          {"starts", {{"run", r.starts_run}, {"chosen", r.start_chosen}}},
           {"hygiene", {{"before", HygieneJson(r.hygiene_before)}, {"after", HygieneJson(r.hygiene_after)},
                        {"accepted", r.hygiene_accepted}}}};
 }

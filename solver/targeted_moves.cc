@@ -135,9 +135,9 @@ bool SetInFrontOf(Scene* scene, const RoomModel& room, const ConstraintSet& set,
   if (A.fixed || A.placement.kind != PlacementKind::kFloor) return false;
   std::vector<int> group = {a};
   const std::vector<Vec2> fa = Footprint(A), fb = Footprint(B);
-  for (const auto& cl : set.clusters)
-    if (scene->ItemIndex(cl.anchor) == a) {
-      for (int i : ClusterGroup(*scene, cl)) {
+  for (const auto& g : MoveGroups(*scene, set))
+    if (g[0] == a) {
+      for (int i : g) {
         std::vector<Vec2> fi = Footprint(scene->furniture[i]);
         if (i != a && i != b && ConvexConvexDistance(fi, fa) <= 0.6 && ConvexConvexDistance(fi, fb) > 0.5)
           group.push_back(i);

@@ -219,6 +219,25 @@ void ExpectError(const Json& j, const std::string& pointer, const std::string& p
   EXPECT_NE(e.find(part), std::string::npos) << "lacks [" << part << "]: " << e;
 }
 
+// A free-text key the spec does not name loads, with a warning naming the
+// file and pointer; a key that reads as a parameter (a unit suffix, a
+// bound, another kind's parameter) stays an error.
+TEST(BadInputInline, FreeTextKeysInAConstraintAreIgnoredWithAWarning) {
+  Json note = {{"id", "n"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "desk"}, {"b", "office_chair"},
+               {"max_m", 0.5}, {"note", "keep the chair by the desk"}};
+  ConstraintSet set = ParseConstraints(Constraints({note}), "c.json");
+  ASSERT_EQ(set.warnings.size(), 1u);
+  EXPECT_NE(set.warnings[0].find("c.json: at /constraints/0/note: unknown key \"note\""), std::string::npos)
+      << set.warnings[0];
+  EXPECT_DOUBLE_EQ(set.constraints[0].Num("max_m"), 0.5);
+  for (const char* key : {"maximum_m", "min_distance", "angle", "min_width_m", "clear"}) {
+    Json typo = note;
+    typo.erase("note");
+    typo[key] = 1.0;
+    ExpectError(Constraints({typo}), std::string("/constraints/0/") + key, "accepted keys:");
+  }
+}
+
 TEST(BadInputInline, KindSpecificRules) {
   Json near = {{"id", "n"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "desk"}, {"b", "office_chair"},
                {"min_m", 0.8}, {"max_m", 0.5}};

@@ -702,7 +702,9 @@ TEST(Solver, TheLastPolishKeepsWhatTheHygieneStageWon) {
   EXPECT_TRUE(r.after.t1_all_pass());
   ASSERT_FALSE(r.hygiene_after.results.empty());
   for (const auto& h : r.hygiene_after.results)
-    if (h.id == "hygiene-no-tuck") EXPECT_TRUE(h.pass()) << h.detail;
+    if (h.id == "hygiene-no-tuck") {
+      EXPECT_TRUE(h.pass()) << h.detail;
+    }
 }
 
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
