@@ -80,7 +80,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     std::string on_interrupt = "discard";
     bool free_yaw = false;
     int search_rounds = SolveOptions{}.search_rounds;
-    int starts = 3;
+    int starts = kCommandStarts;
     double search_radius = SolveOptions{}.search_radius_m;
   };
   auto o = std::make_shared<Opts>();

@@ -344,6 +344,7 @@ DesignResult RunDesign(llm::LlmClient& client, const DesignOptions& o) {
     so.seed = o.seed;
     so.time_limit_s = o.time_limit_s;
     so.threads = o.threads;
+    so.starts = kCommandStarts;  // as f2s solve
     so.verbose = o.solver_progress;
     p.Log("solving: " + std::to_string(draft.furniture.size()) + " items, " + std::to_string(set.constraints.size()) +
           " constraints (implicit T1 included), at most " + Fmt(o.time_limit_s, 1) + " s");

@@ -37,7 +37,32 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
       constraints.push_back({{"id", "hygiene-door-" + o.name}, {"criterion", "E1"}, {"tier", 2},
                              {"kind", "path_clearance"}, {"from", "door:" + entry->name}, {"to", "door:" + o.name},
                              {"min_width_m", 0.52}, {"rule", "the other doors reachable from the entry at 0.52 m"}});
-  return ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "<hygiene>");
+  ConstraintSet goals =
+      ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "<hygiene>");
+  // A file with modes: the goals above hold on the base geometry, and every
+  // floor item's use side is reachable in each of the file's modes too (a
+  // deployed sofa bed cut off half a kid's room by night).
+  const bool has_modes = std::any_of(file.modes.begin(), file.modes.end(),
+                                     [](const Mode& m) { return !m.implicit && (!m.states.empty() || !m.moves.empty()); });
+  if (has_modes) {
+    Mode base;
+    base.id = kHygieneBaseMode;
+    goals.modes = {base};
+    std::vector<std::string> mode_ids;
+    for (const auto& m : file.modes) {
+      goals.modes.push_back(m);
+      mode_ids.push_back(m.id);
+    }
+    for (auto& c : goals.constraints) c.modes = {kHygieneBaseMode};
+    auto reach = std::find_if(goals.constraints.begin(), goals.constraints.end(),
+                              [](const Constraint& c) { return c.id == "hygiene-reach-0.52"; });
+    Constraint per_mode = *reach;
+    per_mode.id = "hygiene-reach-0.52-modes";
+    per_mode.rule = "every floor item's use side reachable from the entry at 0.52 m in every mode of the file";
+    per_mode.modes = mode_ids;
+    goals.constraints.insert(reach + 1, per_mode);
+  }
+  return goals;
 }
 
 ConstraintSet GoalsThroughFirstFailing(const ConstraintSet& goals, const Evaluation& eval) {

@@ -22,11 +22,14 @@ namespace f2s {
 struct Evaluation;
 
 // The hygiene goals as a constraint set of their own, tiers 1-6 in the
-// order above, on the scene's base geometry (one implicit mode); with the
-// items at tier 2, every other door and open threshold of `room` reachable
-// from the entry at 0.52 m. Tier 1 allows the pairs `file`'s `no_overlap`
-// constraints allow.
+// order above, on the scene's base geometry; with the items at tier 2,
+// every other door and open threshold of `room` reachable from the entry at
+// 0.52 m, and, when `file` has modes with states or moves of their own, the
+// items reachable at 0.52 m in each of them (the base geometry is then the
+// goals' mode kHygieneBaseMode, the file's modes follow). Tier 1 allows the
+// pairs `file`'s `no_overlap` constraints allow.
 ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& file);
+inline constexpr const char* kHygieneBaseMode = "(base)";
 // Tiers 1..kHygieneCirculationTiers (what the metrics count: overlaps and
 // items cut off at 0.5 m) rank at the solver's `hygiene_rank`, after the
 // file's tiers 1..rank; the others (no pockets, the door approaches, the

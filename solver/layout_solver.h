@@ -43,7 +43,7 @@ struct SolveOptions {
   // in. The best (by the hygiene stage's order) is kept. A start after the
   // first begins only with at least the first one's time left, and none
   // once a start meets every numeric constraint and hygiene goal.
-  int starts = 1;
+  int starts = 1;  // the commands (f2s solve, f2s design) use kCommandStarts
   // Set (by a signal handler, another thread) to stop the solve at its next
   // time-limit check, as if the time were up: the result is the best layout
   // found so far, whole. Not owned; may be null.
@@ -79,6 +79,9 @@ struct SolveResult {
   bool timed_out = false;
   int starts_run = 1, start_chosen = 0;  // SolveOptions::starts; the kept one's index (its seed: seed + index)
 };
+
+// The starts `f2s solve` and `f2s design` run by default (`--starts`).
+constexpr int kCommandStarts = 3;
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& options);
 

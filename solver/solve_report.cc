@@ -9,7 +9,8 @@ namespace {
 Json HygieneJson(const Evaluation& e) {
   Json out = Json::array();
   for (const auto& c : e.results)
-    out.push_back({{"id", c.id}, {"status", ToString(c.status)}, {"detail", c.detail}, {"offenders", c.offenders}});
+    out.push_back({{"id", c.id}, {"mode", c.mode}, {"status", ToString(c.status)}, {"detail", c.detail},
+                   {"offenders", c.offenders}});
   return out;
 }
 }  // namespace

@@ -348,6 +348,42 @@ TEST(Solver, TheBasePoseOfAnItemEveryModeMovesStaysInside) {
   EXPECT_LE(base_outside(r.scene), 0.01);
 }
 
+// No constraint of the file asks for reachability, yet by night the table's
+// own pose stands across the wardrobe's doors: the hygiene goals hold in
+// each of the file's modes too, and the night pose is moved off them.
+TEST(Solver, ItemsStayReachableInEveryMode) {
+  Case c = MakeCase(4.0, 3.5, {{"wardrobe", 0.0, -1.45, 1.0, 0.6, 180}, {"table", 1.0, 0.5, 1.2, 0.6, 180}},
+                    BasicConstraints(), 1.2);
+  c.set = ParseConstraints({{"format", "function2scene/constraints@1"},
+                            {"modes", Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", Json::array({"table"})}}})},
+                            {"constraints", BasicConstraints()}},
+                           "test.constraints.json");
+  BindToScene(&c.set, c.scene);
+  Item& table = c.scene.furniture[1];
+  table.poses["night"].location = Eigen::Vector3d(0.0, 0.4, -0.8);  // 5 cm off the wardrobe's front
+  table.poses["night"].facing = 180;
+  ConstraintSet probe = c.set;  // the question asked on its own, not through the goals
+  probe.constraints = ParseConstraints({{"format", "function2scene/constraints@1"},
+                                        {"modes", Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", {"table"}}}})},
+                                        {"constraints", Json::array({{{"id", "reach"}, {"criterion", "E1"},
+                                                                      {"kind", "reachable"}, {"min_width_m", 0.52},
+                                                                      {"modes", {"night"}}}})}},
+                                       "probe.json")
+                           .constraints;
+  auto night_reach = [&](const Scene& s) { return ResultOf(Evaluate(s, c.room, probe), "reach"); };
+  bool per_mode_goal = false;
+  for (const auto& g : HygieneConstraints(c.room, c.set).constraints)
+    per_mode_goal = per_mode_goal || (g.id == "hygiene-reach-0.52-modes" && g.InMode("night") && !g.InMode(kHygieneBaseMode));
+  EXPECT_TRUE(per_mode_goal);
+  ASSERT_TRUE(night_reach(c.scene).fail());
+  ASSERT_TRUE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(night_reach(r.scene).pass()) << night_reach(r.scene).detail;
+}
+
 // A cluster moved as one keeps every member where it was relative to the
 // anchor (distance and relative bearing); a relocated or re-walled group
 // lands inside the floor touching nothing outside it.
@@ -385,6 +421,40 @@ TEST(Solver, GroupMovesCarryAClusterRigidly) {
     }
   }
   for (const char* k : {"relocate", "move", "turn", "swap"}) EXPECT_GT(kinds[k], 0) << k;
+}
+
+// A file without clusters still moves a sofa with its coffee table: a
+// close `near` ties the smaller item to the larger, chains end at the
+// largest, and a loose `near` (2 m) ties nothing.
+TEST(Solver, NearConstraintsImplyGroupsAFileDoesNotName) {
+  Json cons = BasicConstraints();
+  auto near = [](const std::string& id, const std::string& a, const std::string& b, double max_m) {
+    return Json{{"id", id}, {"criterion", "S3"}, {"kind", "near"}, {"a", a}, {"b", b}, {"max_m", max_m}};
+  };
+  cons.push_back(near("n1", "coffee_table", "sofa", 0.5));
+  cons.push_back(near("n2", "bed", "nightstand", 0.1));  // the larger item named first
+  cons.push_back(near("n3", "lamp", "nightstand", 0.2));
+  cons.push_back(near("n4", "shelf", "sofa", 2.0));
+  Case c = MakeCase(6.0, 5.0,
+                    {{"sofa", 0.0, 1.5, 2.0, 0.9, 0}, {"coffee_table", 0.0, 0.6, 1.0, 0.5, 0},
+                     {"bed", -1.5, -1.2, 1.6, 2.0, 180}, {"nightstand", -0.4, -2.0, 0.45, 0.4, 180},
+                     {"lamp", -0.4, -1.5, 0.3, 0.3, 180}, {"shelf", 2.5, 0.0, 0.9, 0.4, 270}},
+                    cons);
+  auto groups = MoveGroups(c.scene, c.set);
+  auto idx = [&](const char* n) { return c.scene.ItemIndex(n); };
+  std::vector<std::vector<int>> want = {{idx("sofa"), idx("coffee_table")},
+                                        {idx("bed"), idx("nightstand"), idx("lamp")}};
+  for (auto& g : groups) std::sort(g.begin() + 1, g.end());
+  for (auto& g : want) std::sort(g.begin() + 1, g.end());
+  std::sort(groups.begin(), groups.end());
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(groups, want);
+  // A declared cluster takes its items out of the implied groups.
+  c.set.clusters.push_back(Cluster{"sleep", "bed", {"nightstand"}});
+  groups = MoveGroups(c.scene, c.set);
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0], (std::vector<int>{idx("bed"), idx("nightstand")}));
+  EXPECT_EQ(groups[1], (std::vector<int>{idx("sofa"), idx("coffee_table")}));
 }
 
 // A search candidate frees what its move changed and what stands near it.
@@ -767,10 +837,13 @@ TEST(Solver, SameSeedSameSceneWhateverTheThreadCount) {
   opt.seed = 3;
   opt.time_limit_s = 1e6;  // a time limit would make the result depend on speed
   opt.search_rounds = 3;
+  opt.starts = 2;  // the second start too, as the commands run it
   opt.threads = 1;
   SolveResult a = SolveLayout(scene, room, set, opt);
   opt.threads = 3;
   SolveResult b = SolveLayout(scene, room, set, opt);
+  EXPECT_EQ(a.starts_run, 2);
+  EXPECT_EQ(a.start_chosen, b.start_chosen);
   EXPECT_EQ(SceneToJson(a.scene).dump(), SceneToJson(b.scene).dump());
 }
 
