@@ -82,12 +82,13 @@ std::string CheckedId(const JsonView& v, std::set<std::string>* seen) {
   return id;
 }
 
-// A key the constraint's kind does not take that reads as a parameter
-// (another kind's, a unit suffix, a bound) is an error: a misspelt
-// `maximum_m` silently ignored would leave the constraint unbounded. Free
-// text under a key the spec does not name (`note`, `source`) is ignored
-// with a warning: the spec makes only unknown top-level keys and kinds
-// errors, and a file valid under it must load.
+// A key an entry (a constraint, persona, mode, activity, cluster or zone)
+// does not take that reads as a parameter (a constraint kind's, a unit
+// suffix, a bound) is an error: a misspelt `maximum_m` silently ignored
+// would leave the constraint unbounded. Free text under a key the spec does
+// not name (`note`, `source`) is ignored with a warning: the spec makes only
+// unknown top-level keys and kinds errors, and a file valid under it must
+// load.
 bool ReadsAsParameter(const std::string& key) {
   for (const auto& k : ConstraintKinds())
     for (const auto& p : k.params)
@@ -102,20 +103,22 @@ bool ReadsAsParameter(const std::string& key) {
   return false;
 }
 
-void CheckConstraintKeys(const JsonView& c, const std::vector<std::string>& accepted, const std::string& kind,
-                         std::vector<std::string>* warnings) {
-  c.ExpectObject();
-  for (auto it = c.json().begin(); it != c.json().end(); ++it) {
+// `what` names the entry in the messages ("kind \"near\"", "a persona").
+void CheckEntryKeys(const JsonView& v, const std::vector<std::string>& accepted, const std::string& what,
+                    std::vector<std::string>* warnings) {
+  v.ExpectObject();
+  for (auto it = v.json().begin(); it != v.json().end(); ++it) {
     const std::string& k = it.key();
     if ((!k.empty() && k[0] == '_') || std::find(accepted.begin(), accepted.end(), k) != accepted.end()) continue;
-    const std::string what = "unknown key \"" + k + "\" for kind \"" + kind + "\"";
-    if (ReadsAsParameter(k)) c.FailAt(k, what + "; accepted keys: " + JoinQuoted(accepted));
-    warnings->push_back(c.file() + ": at " + c.pointer() + "/" + k + ": " + what + " ignored (free text is kept under \"description\" or a \"_\" key)");
+    const std::string msg = "unknown key \"" + k + "\" for " + what;
+    if (ReadsAsParameter(k)) v.FailAt(k, msg + "; accepted keys: " + JoinQuoted(accepted));
+    warnings->push_back(v.file() + ": at " + v.pointer() + "/" + k + ": " + msg +
+                        " ignored (free text is kept under \"description\" or a \"_\" key)");
   }
 }
 
-Persona ParsePersona(const JsonView& v) {
-  v.ExpectKeys({"id", "body", "mobility", "height_m", "overrides", "description", "name"});
+Persona ParsePersona(const JsonView& v, std::vector<std::string>* warnings) {
+  CheckEntryKeys(v, {"id", "body", "mobility", "height_m", "overrides", "description", "name"}, "a persona", warnings);
   Persona p;
   p.id = v.At("id").String();
   if (v.Has("body")) p.body = v.At("body").Enum(kBodies);
@@ -255,7 +258,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     seen.clear();
     for (size_t i = 0; i < pv.Size(); ++i) {
       CheckedId(pv.At(i).At("id"), &seen);
-      set.personas.push_back(ParsePersona(pv.At(i)));
+      set.personas.push_back(ParsePersona(pv.At(i), &set.warnings));
     }
   }
   if (root.Has("modes")) {
@@ -264,7 +267,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     seen.clear();
     for (size_t i = 0; i < mv.Size(); ++i) {
       auto m = mv.At(i);
-      m.ExpectKeys({"id", "states", "moves", "description"});
+      CheckEntryKeys(m, {"id", "states", "moves", "description"}, "a mode", &set.warnings);
       Mode mode;
       mode.id = CheckedId(m.At("id"), &seen);
       if (m.Has("states")) {
@@ -294,7 +297,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     seen.clear();
     for (size_t i = 0; i < av.Size(); ++i) {
       auto a = av.At(i);
-      a.ExpectKeys({"id", "personas", "objects", "sequence", "modes", "description"});
+      CheckEntryKeys(a, {"id", "personas", "objects", "sequence", "modes", "description"}, "an activity", &set.warnings);
       Activity act;
       act.id = CheckedId(a.At("id"), &seen);
       if (a.Has("personas")) {
@@ -314,7 +317,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     seen.clear();
     for (size_t i = 0; i < cv.Size(); ++i) {
       auto c = cv.At(i);
-      c.ExpectKeys({"id", "anchor", "members", "description"});
+      CheckEntryKeys(c, {"id", "anchor", "members", "description"}, "a cluster", &set.warnings);
       Cluster cl;
       cl.id = CheckedId(c.At("id"), &seen);
       cl.anchor = c.At("anchor").String();
@@ -328,7 +331,8 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     seen.clear();
     for (size_t i = 0; i < zv.Size(); ++i) {
       auto z = zv.At(i);
-      z.ExpectKeys({"id", "cluster", "size_m", "max_distance_m", "modes", "anchor", "description"});
+      CheckEntryKeys(z, {"id", "cluster", "size_m", "max_distance_m", "modes", "anchor", "description"}, "a zone",
+                     &set.warnings);
       Zone zone;
       zone.id = CheckedId(z.At("id"), &seen);
       zone.cluster = z.At("cluster").String();
@@ -364,7 +368,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
     if (!spec) c.At("kind").Fail("unknown kind \"" + con.kind + "\"; accepted kinds: " + JoinQuoted(KindNames()));
     std::vector<std::string> keys = CommonConstraintFields();
     for (const auto& p : spec->params) keys.push_back(p.name);
-    CheckConstraintKeys(c, keys, con.kind, &set.warnings);
+    CheckEntryKeys(c, keys, "kind \"" + con.kind + "\"", &set.warnings);
     con.criterion = c.At("criterion").String();
     if (DefaultTier(con.criterion) == 0)
       c.At("criterion").Fail("unknown criterion \"" + con.criterion + "\"; accepted: " + JoinQuoted(Criteria()));

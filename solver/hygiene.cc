@@ -40,18 +40,19 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
   ConstraintSet goals =
       ParseConstraints({{"format", "function2scene/constraints@1"}, {"constraints", constraints}}, "<hygiene>");
   // A file with modes: the goals above hold on the base geometry, and every
-  // floor item's use side is reachable in each of the file's modes too (a
-  // deployed sofa bed cut off half a kid's room by night).
+  // floor item's use side is reachable in each of the file's modes whose
+  // geometry differs from it too (a deployed bed cut off half a kid's room
+  // by night). Ranked with the circulation goals, as reach is on the base.
   const bool has_modes = std::any_of(file.modes.begin(), file.modes.end(),
                                      [](const Mode& m) { return !m.implicit && (!m.states.empty() || !m.moves.empty()); });
   if (has_modes) {
     Mode base;
     base.id = kHygieneBaseMode;
     goals.modes = {base};
-    std::vector<std::string> mode_ids;
+    std::vector<std::string> mode_ids;  // the modes whose geometry is not the base's
     for (const auto& m : file.modes) {
       goals.modes.push_back(m);
-      mode_ids.push_back(m.id);
+      if (!m.states.empty() || !m.moves.empty()) mode_ids.push_back(m.id);
     }
     for (auto& c : goals.constraints) c.modes = {kHygieneBaseMode};
     auto reach = std::find_if(goals.constraints.begin(), goals.constraints.end(),

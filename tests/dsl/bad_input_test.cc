@@ -236,6 +236,12 @@ TEST(BadInputInline, FreeTextKeysInAConstraintAreIgnoredWithAWarning) {
     typo[key] = 1.0;
     ExpectError(Constraints({typo}), std::string("/constraints/0/") + key, "accepted keys:");
   }
+  // The same rule for the other entries.
+  Json file = Constraints({}, {{"personas", {{{"id", "owner"}, {"age", "42"}}}},
+                               {"modes", {{{"id", "night"}, {"label", "by night"}}}}});
+  EXPECT_EQ(ParseConstraints(file, "c.json").warnings.size(), 2u);
+  ExpectError(Constraints({}, {{"personas", {{{"id", "owner"}, {"height", 1.8}}}}}), "/personas/0/height",
+              "unknown key \"height\" for a persona");
 }
 
 TEST(BadInputInline, KindSpecificRules) {
