@@ -78,8 +78,9 @@ TEST_P(ExampleCase, LoadsBindsAndEvaluates) {
   EXPECT_EQ(seen.size(), set.constraints.size());
   // Judged kinds are skipped without an endpoint; every numeric check gives a verdict.
   for (const auto& r : e.results)
-    if (r.kind != "llm_check" && r.kind != "vlm_check" && r.kind != "body_fit")
+    if (r.kind != "llm_check" && r.kind != "vlm_check" && r.kind != "body_fit") {
       EXPECT_NE(r.status, CheckStatus::kSkipped) << r.id << " in " << r.mode;
+    }
   // A solver candidate's evaluation (passing paths unmeasured) scores as the
   // full one: the same verdict and violation for every result, the measure
   // itself for every failure.
@@ -93,11 +94,14 @@ TEST_P(ExampleCase, LoadsBindsAndEvaluates) {
     const CheckResult &a = e.results[k], &b = q.results[k];
     EXPECT_EQ(a.status, b.status) << a.id << " in " << a.mode;
     EXPECT_DOUBLE_EQ(a.violation(), b.violation()) << a.id << " in " << a.mode;
-    if (a.fail()) EXPECT_DOUBLE_EQ(a.measured, b.measured) << a.id << " in " << a.mode;
+    if (a.fail()) {
+      EXPECT_DOUBLE_EQ(a.measured, b.measured) << a.id << " in " << a.mode;
+    }
     unmeasured += b.kind == "path_clearance" && b.pass() && b.detail.find("not measured") != std::string::npos;
   }
-  if (std::any_of(e.results.begin(), e.results.end(), [](const CheckResult& r) { return r.kind == "path_clearance" && r.pass(); }))
+  if (std::any_of(e.results.begin(), e.results.end(), [](const CheckResult& r) { return r.kind == "path_clearance" && r.pass(); })) {
     EXPECT_GT(unmeasured, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ExampleCase, ::testing::ValuesIn(ExampleCases()),

@@ -119,7 +119,9 @@ TEST_P(GeneratedOutput, LoadsAndBinds) {
     double ratio = room.floor.Area() / c.footprint;
     EXPECT_NEAR(room.floor.Area(), c.floor_area, 1e-4 * c.floor_area);  // walls are written to 0.1 mm
     EXPECT_GE(ratio, 2.45) << "seed " << seed;
-    if (p.n >= 50) EXPECT_LE(ratio, 3.1) << "seed " << seed;
+    if (p.n >= 50) {
+      EXPECT_LE(ratio, 3.1) << "seed " << seed;
+    }
     // Doors, windows and the mix of kinds.
     bool main_door = false, window = false;
     for (const auto& o : room.openings) {
