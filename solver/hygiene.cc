@@ -45,7 +45,9 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
   // by night). Ranked with the circulation goals, as reach is on the base.
   const bool has_modes = std::any_of(file.modes.begin(), file.modes.end(),
                                      [](const Mode& m) { return !m.implicit && (!m.states.empty() || !m.moves.empty()); });
-  if (has_modes) {
+  auto reach = std::find_if(goals.constraints.begin(), goals.constraints.end(),
+                            [](const Constraint& c) { return c.id == "hygiene-reach-0.52"; });
+  if (has_modes && reach != goals.constraints.end()) {
     Mode base;
     base.id = kHygieneBaseMode;
     goals.modes = {base};
@@ -55,11 +57,9 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
       if (!m.states.empty() || !m.moves.empty()) mode_ids.push_back(m.id);
     }
     for (auto& c : goals.constraints) c.modes = {kHygieneBaseMode};
-    auto reach = std::find_if(goals.constraints.begin(), goals.constraints.end(),
-                              [](const Constraint& c) { return c.id == "hygiene-reach-0.52"; });
     Constraint per_mode = *reach;
     per_mode.id = "hygiene-reach-0.52-modes";
-    per_mode.rule = "every floor item's use side reachable from the entry at 0.52 m in every mode of the file";
+    per_mode.rule = "every floor item's use side reachable from the entry at 0.52 m in every mode with states or moves";
     per_mode.modes = mode_ids;
     goals.constraints.insert(reach + 1, per_mode);
   }

@@ -19,7 +19,6 @@ struct OnTop {
   int item;
   double u, v, yaw;  // centre and yaw relative to the parent
   double hw, hd;
-  double lo, hi;     // vertical extent (world), for the 3-D overlap
   double ex() const { return hw * std::fabs(std::cos(yaw)) + hd * std::fabs(std::sin(yaw)); }
   double ez() const { return hw * std::fabs(std::sin(yaw)) + hd * std::fabs(std::cos(yaw)); }
   Box Footprint() const { return Box{Pose2<double>{u, v, yaw}, hw, hd}; }
@@ -49,20 +48,18 @@ Vec2 SeparatingPush(const Box& a, const Box& b) {
   return push;
 }
 
-bool SharesHeight(const OnTop& a, const OnTop& b) { return std::min(a.hi, b.hi) - std::max(a.lo, b.lo) > 1e-6; }
-
 double Overhang(const OnTop& c, double hw, double hd) {
   return std::max(0.0, std::fabs(c.u) + c.ex() - hw) + std::max(0.0, std::fabs(c.v) + c.ez() - hd);
 }
 
-// Overlap between siblings that share a height, plus overhang off the top.
+// Overlap between siblings (all rest on the one top: the solver sets every
+// on: item there), plus overhang off the top.
 double Misfit(const std::vector<OnTop>& kids, double hw, double hd) {
   double sum = 0;
   for (size_t i = 0; i < kids.size(); ++i) {
     sum += Overhang(kids[i], hw, hd);
     for (size_t j = i + 1; j < kids.size(); ++j)
-      if (SharesHeight(kids[i], kids[j]))
-        sum += std::max(0.0, BoxBoxPenetration(kids[i].Footprint(), kids[j].Footprint()));
+      sum += std::max(0.0, BoxBoxPenetration(kids[i].Footprint(), kids[j].Footprint()));
   }
   return sum;
 }
@@ -80,7 +77,7 @@ void Arrange(std::vector<OnTop>* kids, double hw, double hd) {
     for (size_t i = 0; i < kids->size(); ++i)
       for (size_t j = i + 1; j < kids->size(); ++j) {
         OnTop &a = (*kids)[i], &b = (*kids)[j];
-        if (!SharesHeight(a, b) || BoxBoxPenetration(a.Footprint(), b.Footprint()) <= 1e-4) continue;
+        if (BoxBoxPenetration(a.Footprint(), b.Footprint()) <= 1e-4) continue;
         Vec2 push = SeparatingPush(a.Footprint(), b.Footprint());
         Vec2 half = 0.5 * push + 0.5 * kClear * push.normalized();
         a.u -= half.x(), a.v -= half.y();
@@ -115,11 +112,8 @@ void ArrangeOnTops(const Scene& scene, const std::vector<int>& root, std::vector
     const double hw = 0.5 * scene.furniture[p].dimensions.x(), hd = 0.5 * scene.furniture[p].dimensions.z();
     std::vector<OnTop> kids;
     for (int i : members) {
-      const Item& it = scene.furniture[i];
       Vec2 c = top.ToLocal(Vec2(rel[i].ox, rel[i].oz));
-      double h = 0.5 * it.dimensions.y();
-      kids.push_back({i, c.x(), c.y(), rel[i].dyaw - top.phi, rel[i].hw, rel[i].hd, it.location.y() - h,
-                      it.location.y() + h});
+      kids.push_back({i, c.x(), c.y(), rel[i].dyaw - top.phi, rel[i].hw, rel[i].hd});
     }
     std::vector<OnTop> arranged = kids;
     Arrange(&arranged, hw, hd);
