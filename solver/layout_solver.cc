@@ -666,6 +666,7 @@ SolveResult SolveOneStart(const Scene& input, const RoomModel& room, const Const
       moves = std::move(variants);
       std::vector<Scene> trials(moves.size());
       std::vector<Evaluation> evals(moves.size()), hyg(moves.size());
+      std::vector<char> unmeasured(moves.size(), 0);
       auto run = [&](size_t k) {
         if (s.OutOfTime()) {  // the incumbent, as in the search
           trials[k] = best;
@@ -701,13 +702,22 @@ SolveResult SolveOneStart(const Scene& input, const RoomModel& room, const Const
             evals[k] = Evaluate(t, room, set, eo);
           }
         }
-        hyg[k] = hygiene_eval(t);
+        // The goals rank after the file's tiers 1..phase_rank: a candidate
+        // the incumbent beats there (or the input beats on the file) loses
+        // whatever they say, and they go unmeasured (the pick beats the
+        // incumbent, so it is no worse there either).
+        const TierScore u = TierScore::Of(evals[k]);
+        if (input_score.BetterThan(u) || CountsWorse(u, best_score, phase_rank))
+          unmeasured[k] = 1;
+        else
+          hyg[k] = hygiene_eval(t);
         trials[k] = std::move(t);
       };
       RunCandidates(moves.size(), opt.threads, run);
       int pick = -1;
       TierScore pick_hyg = TierScore::HygieneOf(best_hyg), pick_score = best_score;
       for (size_t k = 0; k < moves.size(); ++k) {
+        if (unmeasured[k]) continue;
         TierScore h = TierScore::HygieneOf(hyg[k]), u = TierScore::Of(evals[k]);
         if (opt.verbose && getenv("F2S_DEBUG_SOLVE")) {
           std::string g;

@@ -40,6 +40,15 @@ struct TierScore {
   }
 };
 
+// Whether a's failure counts on tiers 1..max_tier are lexicographically
+// worse than b's (violations aside): what HygieneOrderBetter's first span
+// decides.
+inline bool CountsWorse(const TierScore& a, const TierScore& b, int max_tier) {
+  for (int t = 1; t <= max_tier; ++t)
+    if (a.failures[t] != b.failures[t]) return a.failures[t] > b.failures[t];
+  return false;
+}
+
 // The hygiene stage's order (solver/hygiene.h) of two layouts, each scored
 // on the file (TierScore::Of) and on the hygiene goals (HygieneOf), count
 // by count: the file's tiers 1..rank, the hygiene tiers 1..circulation, the
