@@ -106,10 +106,7 @@ bool ReadsAsParameter(const std::string& key) {
 // `what` names the entry in the messages ("kind \"near\"", "a persona").
 void CheckEntryKeys(const JsonView& v, const std::vector<std::string>& accepted, const std::string& what,
                     std::vector<std::string>* warnings) {
-  v.ExpectObject();
-  for (auto it = v.json().begin(); it != v.json().end(); ++it) {
-    const std::string& k = it.key();
-    if ((!k.empty() && k[0] == '_') || std::find(accepted.begin(), accepted.end(), k) != accepted.end()) continue;
+  for (const std::string& k : v.UnknownKeys(accepted)) {
     const std::string msg = "unknown key \"" + k + "\" for " + what;
     if (ReadsAsParameter(k)) v.FailAt(k, msg + "; accepted keys: " + JoinQuoted(accepted));
     warnings->push_back(v.file() + ": at " + v.pointer() + "/" + k + ": " + msg +

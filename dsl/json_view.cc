@@ -62,15 +62,21 @@ size_t JsonView::Size() const {
   return value_->size();
 }
 
-void JsonView::ExpectKeys(const std::vector<std::string>& accepted) const {
+std::vector<std::string> JsonView::UnknownKeys(const std::vector<std::string>& accepted) const {
   ExpectObject();
+  std::vector<std::string> out;
   for (auto it = value_->begin(); it != value_->end(); ++it) {
     const std::string& k = it.key();
     if (!k.empty() && k[0] == '_') continue;
     bool ok = false;
     for (const auto& a : accepted) ok = ok || a == k;
-    if (!ok) FailAt(k, "unknown key \"" + k + "\"; accepted keys: " + JoinQuoted(accepted));
+    if (!ok) out.push_back(k);
   }
+  return out;
+}
+
+void JsonView::ExpectKeys(const std::vector<std::string>& accepted) const {
+  for (const auto& k : UnknownKeys(accepted)) FailAt(k, "unknown key \"" + k + "\"; accepted keys: " + JoinQuoted(accepted));
 }
 
 std::string JsonView::String() const {

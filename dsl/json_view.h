@@ -33,6 +33,8 @@ class JsonView {
   // Object keys not in `accepted` are errors listing the accepted keys.
   // Keys starting with '_' are comments and always accepted.
   void ExpectKeys(const std::vector<std::string>& accepted) const;
+  // The object's keys outside `accepted`, `_`-prefixed comment keys aside.
+  std::vector<std::string> UnknownKeys(const std::vector<std::string>& accepted) const;
   void ExpectObject() const;
   void ExpectArray() const;
 

@@ -43,19 +43,16 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
   // floor item's use side is reachable in each of the file's modes whose
   // geometry differs from it too (a deployed bed cut off half a kid's room
   // by night). Ranked with the circulation goals, as reach is on the base.
-  const bool has_modes = std::any_of(file.modes.begin(), file.modes.end(),
-                                     [](const Mode& m) { return !m.implicit && (!m.states.empty() || !m.moves.empty()); });
+  std::vector<std::string> mode_ids;  // the modes whose geometry is not the base's
+  for (const auto& m : file.modes)
+    if (!m.states.empty() || !m.moves.empty()) mode_ids.push_back(m.id);
   auto reach = std::find_if(goals.constraints.begin(), goals.constraints.end(),
                             [](const Constraint& c) { return c.id == "hygiene-reach-0.52"; });
-  if (has_modes && reach != goals.constraints.end()) {
+  if (!mode_ids.empty() && reach != goals.constraints.end()) {
     Mode base;
     base.id = kHygieneBaseMode;
     goals.modes = {base};
-    std::vector<std::string> mode_ids;  // the modes whose geometry is not the base's
-    for (const auto& m : file.modes) {
-      goals.modes.push_back(m);
-      if (!m.states.empty() || !m.moves.empty()) mode_ids.push_back(m.id);
-    }
+    goals.modes.insert(goals.modes.end(), file.modes.begin(), file.modes.end());
     for (auto& c : goals.constraints) c.modes = {kHygieneBaseMode};
     Constraint per_mode = *reach;
     per_mode.id = "hygiene-reach-0.52-modes";

@@ -27,6 +27,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Layout a against layout b, each scored on the file and on the hygiene
+// goals: by the hygiene stage's order at `rank` when both have the goals'
+// scores, else by the file's tiers.
+bool StageOrderBetter(const TierScore& file_a, const TierScore& hyg_a, const TierScore& file_b,
+                      const TierScore& hyg_b, bool with_hygiene, int rank) {
+  if (!with_hygiene) return file_a.BetterThan(file_b);
+  return HygieneOrderBetter(file_a, hyg_a, file_b, hyg_b, std::clamp(rank, 0, 6), kHygieneCirculationTiers,
+                            kHygieneTiers);
+}
+
 // The solver's exact evaluations: no shortest paths, and passing paths'
 // widest passage measured only for a report (a candidate's score needs
 // neither).
@@ -762,20 +772,21 @@ SolveResult SolveOneStart(const Scene& input, const RoomModel& room, const Const
   // drawn out back under its desk), unless even that is worse than the
   // input, which is then returned as it came.
   ReattachChildren(&best, s.relatives);
-  const ConstraintSet final_hygiene_terms = hygiene_on ? GoalsThroughFirstFailing(hygiene, best_hyg) : ConstraintSet{};
   auto final_score = [&](const Scene& sc, const Evaluation& e) {
     return std::make_pair(TierScore::Of(e), hygiene_on ? TierScore::HygieneOf(hygiene_eval(sc)) : TierScore{});
   };
   auto final_better = [&](const std::pair<TierScore, TierScore>& a, const std::pair<TierScore, TierScore>& b) {
-    return hygiene_on ? HygieneOrderBetter(a.first, a.second, b.first, b.second, rank, kHygieneCirculationTiers, kHygieneTiers)
-                      : a.first.BetterThan(b.first);
+    return StageOrderBetter(a.first, a.second, b.first, b.second, hygiene_on, rank);
   };
   Scene rounded = best;
   s.Finalize(&rounded);
   Evaluation re = s.Eval(rounded);
   auto rs_pair = final_score(rounded, re);
   const auto best_pair = std::make_pair(best_score, hygiene_on ? TierScore::HygieneOf(best_hyg) : TierScore{});
-  if (final_better(best_pair, rs_pair))
+  const bool rounding_cost = final_better(best_pair, rs_pair);
+  const ConstraintSet final_hygiene_terms =
+      hygiene_on && rounding_cost ? GoalsThroughFirstFailing(hygiene, best_hyg) : ConstraintSet{};
+  if (rounding_cost)
     for (int variant = 0; variant < (hygiene_on ? 3 : 2); ++variant) {
       Scene polished = rounded;
       s.SolveWith(&polished, variant == 0 ? 1 : 6, 0, 50, &s.rho, &result.trace, variant == 2 ? &final_hygiene_terms : nullptr);
@@ -817,13 +828,11 @@ bool Flawless(const SolveResult& r) {
   return clean(r.after) && (r.hygiene_after.results.empty() || clean(r.hygiene_after));
 }
 
-// Start a against start b: by the hygiene stage's order where both ran it,
-// else by the file's tiers.
+// Start a against start b: by the hygiene stage's order where both ran it.
 bool StartBetter(const SolveResult& a, const SolveResult& b, int rank) {
-  const TierScore fa = TierScore::Of(a.after), fb = TierScore::Of(b.after);
-  if (a.hygiene_after.results.empty() || b.hygiene_after.results.empty()) return fa.BetterThan(fb);
-  return HygieneOrderBetter(fa, TierScore::HygieneOf(a.hygiene_after), fb, TierScore::HygieneOf(b.hygiene_after),
-                            std::clamp(rank, 0, 6), kHygieneCirculationTiers, kHygieneTiers);
+  return StageOrderBetter(TierScore::Of(a.after), TierScore::HygieneOf(a.hygiene_after), TierScore::Of(b.after),
+                          TierScore::HygieneOf(b.hygiene_after),
+                          !a.hygiene_after.results.empty() && !b.hygiene_after.results.empty(), rank);
 }
 
 }  // namespace
@@ -847,10 +856,11 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     accepted += r.search_accepted;
     restarts += r.restarts_used;
     timed_out = timed_out || r.timed_out;
+    const bool better = StartBetter(r, best, opt.hygiene_rank);
     if (opt.verbose)
       std::cerr << "f2s solve: start " << k + 1 << " (seed " << o.seed << "): numeric passes " << r.after.numeric_passed()
-                << (StartBetter(r, best, opt.hygiene_rank) ? ", the best so far" : ", kept the earlier") << "\n";
-    if (StartBetter(r, best, opt.hygiene_rank)) {
+                << (better ? ", the best so far" : ", kept the earlier") << "\n";
+    if (better) {
       best = std::move(r);
       best.start_chosen = k;
     }

@@ -31,23 +31,6 @@ int Parent(const Scene& scene, int i) {
   return p == i ? -1 : p;
 }
 
-// The shortest push that separates two boxes: the separating axis with the
-// least overlap, pointing from a to b, scaled by that overlap.
-Vec2 SeparatingPush(const Box& a, const Box& b) {
-  const Vec2 axes[4] = {a.pose.right(), a.pose.front(), b.pose.right(), b.pose.front()};
-  Vec2 d = b.pose.center() - a.pose.center();
-  double best = 1e300;
-  Vec2 push = Vec2::Zero();
-  for (const Vec2& n : axes) {
-    double overlap = BoxRadiusAlong(a, n, 0) + BoxRadiusAlong(b, n, 0) - std::fabs(d.dot(n));
-    if (overlap < best) {
-      best = overlap;
-      push = (d.dot(n) < 0 ? -1.0 : 1.0) * overlap * n;
-    }
-  }
-  return push;
-}
-
 double Overhang(const OnTop& c, double hw, double hd) {
   return std::max(0.0, std::fabs(c.u) + c.ex() - hw) + std::max(0.0, std::fabs(c.v) + c.ez() - hd);
 }
@@ -78,7 +61,7 @@ void Arrange(std::vector<OnTop>* kids, double hw, double hd) {
       for (size_t j = i + 1; j < kids->size(); ++j) {
         OnTop &a = (*kids)[i], &b = (*kids)[j];
         if (BoxBoxPenetration(a.Footprint(), b.Footprint()) <= 1e-4) continue;
-        Vec2 push = SeparatingPush(a.Footprint(), b.Footprint());
+        Vec2 push = ConvexSeparation(BoxPolygon(a.Footprint()), BoxPolygon(b.Footprint()));
         Vec2 half = 0.5 * push + 0.5 * kClear * push.normalized();
         a.u -= half.x(), a.v -= half.y();
         b.u += half.x(), b.v += half.y();

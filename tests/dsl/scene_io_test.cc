@@ -208,9 +208,13 @@ TEST(SceneRoundTrip, DefaultValuedKeysStayWritten) {
     if (it["name"] == "sofa_bed") it["states"]["deployed"]["offset"] = {0.0, 0.0, 0.0};
   Json out = SceneToJson(SceneFromJson(j, "in"));
   for (const auto& e : out["room_structure"])
-    if (e["name"] == "floor") EXPECT_EQ(e["location"], Json({0.0, 0.0, 0.0}));
+    if (e["name"] == "floor") {
+      EXPECT_EQ(e["location"], Json({0.0, 0.0, 0.0}));
+    }
   for (const auto& it : out["furniture"])
-    if (it["name"] == "sofa_bed") EXPECT_EQ(it["states"]["deployed"]["offset"], Json({0.0, 0.0, 0.0}));
+    if (it["name"] == "sofa_bed") {
+      EXPECT_EQ(it["states"]["deployed"]["offset"], Json({0.0, 0.0, 0.0}));
+    }
 }
 
 TEST(SceneRoundTrip, ThroughAFileOnDisk) {
