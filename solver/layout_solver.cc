@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "checks/layout.h"
+#include "dsl/scene_io.h"
+#include "solver/constructive_start.h"
 #include "costs/relation_costs.h"
 #include "solver/hygiene.h"
 #include "solver/lexicographic.h"
@@ -329,16 +331,17 @@ struct Solver {
 
 namespace {
 
-// One start: the tiers, the search and the hygiene stage from the input,
-// against the time limit counted from `start`.
-SolveResult SolveOneStart(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt,
-                          Clock::time_point start) {
+// One start: the tiers, the search and the hygiene stage from `from` (the
+// input, or a layout built from it), against the time limit counted from
+// `start`. The result is never worse than the input.
+SolveResult SolveOneStart(const Scene& input, const Scene& from, const RoomModel& room, const ConstraintSet& set,
+                          const SolveOptions& opt, Clock::time_point start) {
   SolveResult result;
   Solver s{room, set, opt, start, &result, SupportRelatives(input), {}};
   std::mt19937 rng(opt.seed);
   result.before = s.Eval(input, /*for_report=*/true);
-  Scene best = input;
-  Evaluation best_eval = result.before;
+  Scene best = from;
+  Evaluation best_eval = &from == &input ? result.before : s.Eval(from);
   TierScore best_score = TierScore::Of(best_eval);
   auto log = [&](const std::string& msg) {
     if (opt.verbose) std::cerr << "f2s solve: " << msg << "\n";
@@ -839,7 +842,7 @@ bool StartBetter(const SolveResult& a, const SolveResult& b, int rank) {
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
   const Clock::time_point start = Clock::now();
-  SolveResult best = SolveOneStart(input, room, set, opt, start);
+  SolveResult best = SolveOneStart(input, input, room, set, opt, start);
   const double first_s = best.time_s;
   int starts = 1, trials = best.search_trials, accepted = best.search_accepted, restarts = best.restarts_used;
   bool timed_out = best.timed_out;
@@ -850,7 +853,12 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if ((opt.cancel && opt.cancel->load()) || opt.time_limit_s - Seconds(start) < first_s) break;
     SolveOptions o = opt;
     o.seed = opt.seed + unsigned(k);
-    SolveResult r = SolveOneStart(input, room, set, o, start);
+    // The second start builds its layout afresh (solver/constructive_start):
+    // the others solve from the input, each with its own seed.
+    std::mt19937 build_rng(o.seed);
+    const Scene built = k == 1 ? ConstructiveLayout(input, room, set, &build_rng) : Scene{};
+    if (k == 1 && getenv("F2S_DUMP_BUILT")) WriteScene(built, getenv("F2S_DUMP_BUILT"));
+    SolveResult r = SolveOneStart(input, k == 1 ? built : input, room, set, o, start);
     ++starts;
     trials += r.search_trials;
     accepted += r.search_accepted;
@@ -858,7 +866,8 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     timed_out = timed_out || r.timed_out;
     const bool better = StartBetter(r, best, opt.hygiene_rank);
     if (opt.verbose)
-      std::cerr << "f2s solve: start " << k + 1 << " (seed " << o.seed << "): numeric passes " << r.after.numeric_passed()
+      std::cerr << "f2s solve: start " << k + 1 << " (seed " << o.seed << (k == 1 ? ", built afresh" : "")
+                << "): numeric passes " << r.after.numeric_passed()
                 << (better ? ", the best so far" : ", kept the earlier") << "\n";
     if (better) {
       best = std::move(r);

@@ -15,7 +15,9 @@
 #include "dsl/constraints_io.h"
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
+#include "geometry/distance.h"
 #include "geometry/sat.h"
+#include "solver/constructive_start.h"
 #include "solver/group_moves.h"
 #include "solver/hygiene.h"
 #include "solver/layout_solver.h"
@@ -775,6 +777,58 @@ TEST(Solver, TheLastPolishKeepsWhatTheHygieneStageWon) {
     if (h.id == "hygiene-no-tuck") {
       EXPECT_TRUE(h.pass()) << h.detail;
     }
+}
+
+// solver/constructive_start: a layout built afresh for the second start.
+// Five items piled on one spot come apart, each inside, on nothing, clear
+// of the door, the largest in a corner, the one a constraint sends to a
+// named wall against that wall, a fixed item where it stood and a lamp on
+// the nightstand with it.
+TEST(ConstructiveStart, APileOfItemsIsFurnishedAlongTheWalls) {
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "wall"}, {"criterion", "S2"}, {"kind", "against_wall"}, {"targets", "desk"}, {"wall", "wall_e"}});
+  cons.push_back({{"id", "near"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "nightstand"}, {"b", "bed"}, {"max_m", 0.3}});
+  Case c = MakeCase(4.0, 3.5,
+                    {{"bed", 0.0, 0.0, 1.6, 2.0, 0}, {"wardrobe", 0.1, 0.0, 1.2, 0.6, 0}, {"desk", 0.0, 0.1, 1.4, 0.7, 0},
+                     {"nightstand", 0.1, 0.1, 0.5, 0.4, 0}, {"radiator", 1.2, -1.65, 0.8, 0.15, 180}},
+                    cons, 1.2);
+  Json scene = SceneToJson(c.scene);
+  scene["furniture"][4]["fixed"] = true;
+  scene["furniture"].push_back({{"name", "lamp"}, {"orientation", "directional"}, {"location", {0.15, 0.95, 0.1}},
+                                {"dimensions", {0.2, 0.3, 0.2}}, {"facing", 0}, {"placement", "on:nightstand"}});
+  c.scene = SceneFromJson(scene, "test.scene.json");
+  BindToScene(&c.set, c.scene);
+  ASSERT_FALSE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
+  std::mt19937 rng(1);
+  Scene built = ConstructiveLayout(c.scene, c.room, c.set, &rng);
+  Evaluation e = Evaluate(built, c.room, c.set);
+  for (const char* id : {"in", "overlap", "swing", "approach", "wall"}) EXPECT_TRUE(ResultOf(e, id).pass()) << id << ": " << ResultOf(e, id).detail;
+  EXPECT_TRUE(ResultOf(e, "near").pass()) << ResultOf(e, "near").detail;
+  const Item& bed = *built.FindItem("bed");
+  Box bed_box{PoseFromFacing(bed.location.x(), bed.location.z(), bed.facing), 0.8, 1.0};
+  int walls = 0;
+  for (const auto& w : c.room.walls) {
+    int near = 0;
+    for (const auto& p : BoxPolygon(bed_box)) near += PointSegmentDistance(p, w.start, w.end) < 0.03;
+    walls += near >= 2;
+  }
+  EXPECT_EQ(walls, 2) << "the bed at " << bed.location.x() << ", " << bed.location.z();
+  const Item &radiator = *built.FindItem("radiator"), &r0 = *c.scene.FindItem("radiator");
+  EXPECT_EQ(radiator.location, r0.location);
+  const Item &lamp = *built.FindItem("lamp"), &stand = *built.FindItem("nightstand");
+  EXPECT_NEAR((Vec2(lamp.location.x(), lamp.location.z()) - Vec2(stand.location.x(), stand.location.z())).norm(),
+              std::hypot(0.05, 0.0), 1e-9);
+  // The same seed builds the same layout.
+  std::mt19937 rng2(1);
+  EXPECT_EQ(SceneToJson(ConstructiveLayout(c.scene, c.room, c.set, &rng2)), SceneToJson(built));
+}
+
+// A room with no walls to furnish along is left as it came.
+TEST(ConstructiveStart, ARoomWithoutWallsIsLeftAsItCame) {
+  Case c = MakeCase(4.0, 3.5, {{"bed", 0.0, 0.0, 1.6, 2.0, 0}}, BasicConstraints());
+  c.room.walls.clear();
+  std::mt19937 rng(1);
+  EXPECT_EQ(SceneToJson(ConstructiveLayout(c.scene, c.room, c.set, &rng)), SceneToJson(c.scene));
 }
 
 TEST(Solver, SpareRoomT1PassesInEveryMode) {
