@@ -246,7 +246,15 @@ CheckResult CheckSightline(const Constraint& c, const CheckContext& ctx) {
       AddOffender(&r, ctx.Name(g.index));
     }
   }
-  r.data = {{"from", PointJson(a)}, {"to", PointJson(b)}, {"blocked_length_m", blocked}};
+  // Walls screen a view as items do: the stretch outside the floor (across
+  // a U-shaped room's core, say) is blocked at any height.
+  const double through_walls = SegmentLengthOutside(a, b, ctx.room.floor);
+  if (through_walls > 1e-6) {
+    blocked += through_walls;
+    AddOffender(&r, "wall");
+  }
+  r.data = {{"from", PointJson(a)}, {"to", PointJson(b)}, {"blocked_length_m", blocked},
+            {"through_walls_m", through_walls}};
   if (c.Flag("clear")) {
     FinishAtMost(&r, blocked, 0.0);
     r.detail = r.pass() ? "sightline clear at " + Fmt(h, 2) + " m" : "sightline blocked over " + Fmt(blocked) + " m";

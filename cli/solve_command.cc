@@ -100,8 +100,9 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
                   "search (and hygiene) rounds without an accepted move before the stage stops")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--starts", o->starts,
-                  "independent starts from the input, seeds N, N+1, ...; the best is kept (default 3; a start after "
-                  "the first begins only with the first one's time still left)")
+                  "independent starts, seeds N, N+1, ..., from the input but the second, which solves a layout built "
+                  "afresh (docs/solver.md \"Starts\"); the best is kept (default 3; a start after the first begins "
+                  "only with the first one's time still left)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--search-radius", o->search_radius,
                   "a search candidate's solve frees the moved items and those within this many metres of them "

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <filesystem>
+#include <map>
 #include <set>
+#include <tuple>
 
 #include "dsl/constraint_kinds.h"
 #include "dsl/resolve.h"
@@ -233,6 +235,35 @@ std::string ResolvePersonaRef(const ConstraintSet& set, const std::string& ref, 
   return "";
 }
 
+namespace {
+
+// A `size_m` [width, depth]: two positive numbers, each may be a persona
+// reference (the turning circle's diameter as a free area's side, say).
+// `sources` gets "<key>[k]" -> the reference for each one that was.
+std::pair<double, double> ParseSize(const JsonView& v, const ConstraintSet& set, const std::string& activity,
+                                    const std::string& key, std::map<std::string, std::string>* sources) {
+  if (!v.json().is_array() || v.Size() != 2)
+    v.Fail("expected [width, depth]: 2 positive numbers or persona references, got " + v.json().dump());
+  double d[2];
+  for (size_t k = 0; k < 2; ++k) {
+    auto e = v.At(k);
+    if (e.json().is_string()) {
+      ParamValue pv;
+      std::string err = ResolvePersonaRef(set, e.String(), activity, &pv);
+      if (!err.empty()) e.Fail(err);
+      if (pv.is_range) e.Fail("\"" + e.String() + "\" is a range; use \".min\" or \".max\" for a number");
+      d[k] = pv.value();
+      if (sources) (*sources)[key + "[" + std::to_string(k) + "]"] = e.String();
+    } else {
+      d[k] = e.Number();
+    }
+    if (!(d[k] > 0)) e.Fail("expected a positive size, got " + e.json().dump());
+  }
+  return {d[0], d[1]};
+}
+
+}  // namespace
+
 ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
   JsonView root(j, file);
   root.ExpectKeys({"format", "scene", "personas", "activities", "modes", "clusters", "zones", "constraints",
@@ -337,12 +368,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
       if (!cl) z.At("cluster").Fail(UnknownRef(set, "cluster", zone.cluster));
       zone.anchor = z.Has("anchor") ? z.At("anchor").String() : cl->anchor;
       if (z.Has("size_m")) {
-        auto sz = z.At("size_m");
-        auto d = sz.Numbers(2);
-        for (size_t k = 0; k < 2; ++k)
-          if (!(d[k] > 0)) sz.At(k).Fail("expected a positive size, got " + sz.json()[k].dump());
-        zone.width = d[0];
-        zone.depth = d[1];
+        std::tie(zone.width, zone.depth) = ParseSize(z.At("size_m"), set, "", "size_m", nullptr);
       }
       if (z.Has("max_distance_m")) zone.max_distance = z.At("max_distance_m").NonNegativeNumber();
       if (z.Has("modes")) zone.modes = check_modes(z.At("modes"));
@@ -439,13 +465,7 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
           }
           break;
         }
-        case ParamType::kSize: {
-          auto d = v.Numbers(2);
-          for (size_t k = 0; k < 2; ++k)
-            if (!(d[k] > 0)) v.At(k).Fail("expected a positive size, got " + v.json()[k].dump());
-          con.sizes[p.name] = {d[0], d[1]};
-          break;
-        }
+        case ParamType::kSize: con.sizes[p.name] = ParseSize(v, set, con.activity, p.name, &con.sources); break;
       }
     }
     // Kind-specific sanity that the table cannot express.

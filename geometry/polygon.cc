@@ -47,6 +47,27 @@ Vec2 Polygon::Centroid() const {
   return c / (3.0 * a);
 }
 
+double SegmentLengthOutside(const Vec2& a, const Vec2& b, const Polygon& floor) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (floor.size() < 3 || len < 1e-12) return floor.size() >= 3 && floor.Contains(a) ? 0.0 : len;
+  // Split ab where it meets an edge; each piece is wholly in or out, as its midpoint is.
+  std::vector<double> ts = {0.0, 1.0};
+  for (size_t i = 0; i < floor.size(); ++i) {
+    const Vec2 p = floor.EdgeStart(i), e = floor.Edge(i);
+    const double den = d.x() * e.y() - d.y() * e.x();
+    if (std::fabs(den) < 1e-15) continue;  // parallel: a shared stretch is on the boundary, inside
+    const Vec2 w = p - a;
+    const double t = (w.x() * e.y() - w.y() * e.x()) / den, s = (w.x() * d.y() - w.y() * d.x()) / den;
+    if (t > 0 && t < 1 && s >= -1e-12 && s <= 1 + 1e-12) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  double outside = 0;
+  for (size_t k = 1; k < ts.size(); ++k)
+    if (ts[k] - ts[k - 1] > 1e-12 && !floor.Contains(a + 0.5 * (ts[k] + ts[k - 1]) * d)) outside += (ts[k] - ts[k - 1]) * len;
+  return outside;
+}
+
 bool Polygon::Contains(const Vec2& p) const {
   // The ray cast first: most queries are inside, and the boundary test (a
   // distance per edge) then decides nothing.

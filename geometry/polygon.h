@@ -41,6 +41,10 @@ class Polygon {
 // box lies inside.
 double BoxOutsideDepth(const Box& box, const Polygon& floor);
 
+// Length of segment ab outside the polygon (its boundary counts as inside):
+// how much of a line of sight runs through walls.
+double SegmentLengthOutside(const Vec2& a, const Vec2& b, const Polygon& floor);
+
 // Outward normal of edge i (CCW polygon).
 Vec2 EdgeOutwardNormal(const Polygon& p, size_t i);
 

@@ -38,9 +38,10 @@ struct SolveOptions {
   // Items square to the room's walls keep their yaw in every Ceres solve:
   // only discrete moves (quarter turns, facing moves, square-up) turn them.
   bool hold_square_yaw = true;
-  // Independent starts from the input, with seeds seed, seed + 1, ...: the
-  // search is local, and its seed decides which layout a crowded room ends
-  // in. The best (by the hygiene stage's order) is kept. A start after the
+  // Independent starts with seeds seed, seed + 1, ..., from the input but
+  // the second, which solves a layout built afresh (solver/constructive_start):
+  // the search is local, and where it starts decides which layout a crowded
+  // room ends in. The best (by the hygiene stage's order) is kept. A start after the
   // first begins only with at least the first one's time left, and none
   // once a start meets every numeric constraint and hygiene goal.
   int starts = 1;  // the commands (f2s solve, f2s design) use kCommandStarts

@@ -239,6 +239,27 @@ TEST(Sightline, PrivacyWantsTheViewScreened) {
   EXPECT_NEAR(open.margin, -0.05, 1e-12);
 }
 
+// Walls screen a view: in an L-shaped floor (the 4 x 4 room without its
+// x > 0, z > 0 quarter) a line across the missing quarter runs 0.707 m
+// through walls, whatever stands on the floor.
+TEST(Sightline, WallsScreenAViewAcrossTheMissingQuarterOfAnLShape) {
+  Json rs = Room4();
+  rs.push_back({{"name", "floor"}, {"polygon", {{-2, -2}, {2, -2}, {2, 0}, {0, 0}, {0, 2}, {-2, 2}}}});
+  Json scene = SceneJson(rs, Json::array({Floor("stool", -1.5, -1.5, 0.4, 0.4, 0.45)}));
+  auto sight = [](bool clear) {
+    return K("sightline", "A2", {{"from", "point:[1.5, -1]"}, {"to", "point:[-1, 1.5]"}, {"clear", clear}});
+  };
+  CheckResult blocked = CheckOne(scene, sight(true));
+  EXPECT_TRUE(blocked.fail());
+  EXPECT_NEAR(blocked.data["through_walls_m"].get<double>(), 0.2 * std::hypot(2.5, 2.5), 1e-9);
+  EXPECT_THAT(blocked.offenders, ElementsAre("wall"));
+  EXPECT_TRUE(CheckOne(scene, sight(false)).pass());
+  // Along the inside of the notch the view stays open.
+  CheckResult open = CheckOne(scene, K("sightline", "A2", {{"from", "point:[1.5, -1]"}, {"to", "point:[-1, -1]"}, {"clear", true}}));
+  EXPECT_TRUE(open.pass()) << open.detail;
+  EXPECT_NEAR(open.data["through_walls_m"].get<double>(), 0.0, 1e-12);
+}
+
 // ------------------------------------------------------------- clearance_zone
 
 Json DeskWith(const Json& other) {

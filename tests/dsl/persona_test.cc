@@ -119,6 +119,30 @@ TEST(PersonaResolution, StarTakesTheMostDemandingValue) {
   EXPECT_DOUBLE_EQ(ResolvedWidth("persona:*.circulation_width_m", "", Json::array()), 0.914);
 }
 
+// A size's sides may be references too: a free area the wheelchair turns in,
+// in a constraint and in a zone; a range or an unknown persona fails at the side.
+TEST(PersonaResolution, SizeSidesMayBeReferences) {
+  Json zone_free = {{"id", "z"}, {"criterion", "A1"}, {"kind", "zone_free"}, {"targets", "zone:turn"},
+                    {"size_m", {"persona:rider.turning_diameter_m", 1.0}}};
+  Json file = FileWith(Json::array({zone_free}));
+  file["clusters"] = Json::array({{{"id", "c"}, {"anchor", "desk"}}});
+  file["zones"] = Json::array({{{"id", "turn"}, {"cluster", "c"}, {"size_m", {1.2, "persona:*.turning_diameter_m"}}}});
+  ConstraintSet set = ParseConstraints(file, "t.json");
+  const double turn = set.FindPersona("rider")->params.at("turning_diameter_m").lo;
+  EXPECT_DOUBLE_EQ(set.constraints[0].sizes.at("size_m").first, turn);
+  EXPECT_DOUBLE_EQ(set.constraints[0].sizes.at("size_m").second, 1.0);
+  EXPECT_EQ(set.constraints[0].sources.at("size_m[0]"), "persona:rider.turning_diameter_m");
+  EXPECT_DOUBLE_EQ(set.zones[0].depth, turn);
+  EXPECT_DOUBLE_EQ(set.zones[0].width, 1.2);
+  file["constraints"][0]["size_m"] = {"persona:owner.seat_height_m", 1.0};
+  try {
+    ParseConstraints(file, "t.json");
+    ADD_FAILURE() << "a range as a side was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/constraints/0/size_m/0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PersonaResolution, RangeMinAndMax) {
   EXPECT_DOUBLE_EQ(ResolvedWidth("persona:owner.seat_height_m.min"), 0.406);
   EXPECT_DOUBLE_EQ(ResolvedWidth("persona:owner.seat_height_m.max"), 0.483);

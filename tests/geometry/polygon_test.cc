@@ -63,6 +63,19 @@ TEST(Polygon, SimplicityProblems) {
   EXPECT_EQ(p.SimplicityProblem(), "");
 }
 
+// A segment's stretch outside an L: none along an edge or inside, the
+// crossing of the notch, all of one wholly outside.
+TEST(SegmentLengthOutside, CountsOnlyTheStretchOutside) {
+  Polygon sq({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  EXPECT_NEAR(SegmentLengthOutside({0.5, 0.5}, {1.5, 1.5}, sq), 0.0, 1e-12);
+  EXPECT_NEAR(SegmentLengthOutside({0, 0}, {2, 0}, sq), 0.0, 1e-12);     // along an edge
+  EXPECT_NEAR(SegmentLengthOutside({1, 1}, {3, 1}, sq), 1.0, 1e-12);     // out through a wall
+  EXPECT_NEAR(SegmentLengthOutside({3, 0}, {3, 2}, sq), 2.0, 1e-12);     // wholly outside
+  // Square minus its (1..2, 1..2) quarter: (1.8, 0.5) -> (0.5, 1.8) cuts the notch's corner.
+  Polygon l({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  EXPECT_NEAR(SegmentLengthOutside({1.8, 0.5}, {0.5, 1.8}, l), std::hypot(0.3, 0.3), 1e-9);
+}
+
 TEST(BoxOutsideDepth, InsideIsZero) {
   Polygon l = LFloor();
   EXPECT_EQ(BoxOutsideDepth(Box{PoseFromFacing(-1, -1, 180), 0.5, 0.5}, l), 0.0);
