@@ -10,6 +10,9 @@
 //                                 checks passed
 //   BM_SolveGenerated/N           generate/room_generator.h rooms, N = 10, 25, 50, 100, 200
 //   BM_RepairGenerated/N          (seed 1, rectangular), solved and repaired
+//   BM_BuildStart/<example>       solver/constructive_start's layout for the second start
+//   BM_BuildStartGenerated/N      (seed 2), on the examples and the generated rooms up to
+//                                 kMaxConstructiveItems movable floor items
 //
 // Run (Release build):
 //   build/bench/bench_solve --benchmark_counters_tabular=true
@@ -20,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -28,6 +32,7 @@
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
 #include "generate/room_generator.h"
+#include "solver/constructive_start.h"
 #include "solver/layout_solver.h"
 #include "solver/repair.h"
 
@@ -105,6 +110,14 @@ void RunSolve(benchmark::State& state, const Inputs& in) {
   SolveCounters(state, last);
 }
 
+void RunBuild(benchmark::State& state, const Inputs& in) {
+  for (auto _ : state) {
+    std::mt19937 rng(2);
+    Scene built = ConstructiveLayout(in.scene, in.room, in.set, &rng);
+    benchmark::DoNotOptimize(built.furniture.data());
+  }
+}
+
 void RunRepair(benchmark::State& state, const Inputs& in) {
   RepairResult last;
   for (auto _ : state) {
@@ -165,6 +178,17 @@ int main(int argc, char** argv) {
         ->Iterations(n >= 100 ? 1 : 3)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+  }
+  for (const auto& [name, in] : cases) {
+    const Inputs* p = &in;
+    benchmark::RegisterBenchmark(("BM_BuildStart/" + name).c_str(), [p](benchmark::State& s) { RunBuild(s, *p); })
+        ->Unit(benchmark::kMillisecond);
+  }
+  for (int n : {25, 50}) {
+    const Inputs* p = &generated.at(n);
+    benchmark::RegisterBenchmark(("BM_BuildStartGenerated/" + std::to_string(n)).c_str(),
+                                 [p](benchmark::State& s) { RunBuild(s, *p); })
+        ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
