@@ -94,6 +94,15 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
         }
     }
   }
+  // A group's members relate to its anchor (and it to them: its front
+  // admits them) and are placed after it.
+  std::vector<int> anchor_of(n, -1);
+  for (const auto& g : MoveGroups(scene, set))
+    for (size_t k = 1; k < g.size(); ++k) {
+      anchor_of[g[k]] = g[0];
+      rel[g[k]].push_back({g[0], -1, false});
+      rel[g[0]].push_back({g[k], -1, false});
+    }
   // Access boxes: the clearance zones, else the front; those of a default
   // front admit what the item relates to, a zone only what it allows (and
   // a no_overlap's tuck partners).
@@ -135,14 +144,6 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
     const Item& o = scene.furniture[j];
     return placed[j] && o.placement.kind == PlacementKind::kFloor && o.category != "rug" && o.bottom() < 0.7;
   };
-
-  // A group's members relate to its anchor and are placed after it.
-  std::vector<int> anchor_of(n, -1);
-  for (const auto& g : MoveGroups(scene, set))
-    for (size_t k = 1; k < g.size(); ++k) {
-      anchor_of[g[k]] = g[0];
-      rel[g[k]].push_back({g[0], -1, false});
-    }
 
   std::vector<char> placed(n, 1);
   for (int i : movers) placed[i] = 0;

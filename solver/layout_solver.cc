@@ -840,6 +840,9 @@ bool StartBetter(const SolveResult& a, const SolveResult& b, int rank) {
 
 }  // namespace
 
+// The share of the first start's time a later one needs left to begin.
+constexpr double kLaterStartShare = 0.5;
+
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
   const Clock::time_point start = Clock::now();
   SolveResult best = SolveOneStart(input, input, room, set, opt, start);
@@ -847,10 +850,13 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   int starts = 1, trials = best.search_trials, accepted = best.search_accepted, restarts = best.restarts_used;
   bool timed_out = best.timed_out;
   for (int k = 1; k < opt.starts && !Flawless(best); ++k) {
-    // Another start only where it can run its course: with at least the
-    // first one's time left (always, under a limit that does not bind, so
-    // the result still does not depend on the thread count).
-    if ((opt.cancel && opt.cancel->load()) || opt.time_limit_s - Seconds(start) < first_s) break;
+    // Another start only where it can run most of its course: with at
+    // least half the first one's time left (always, under a limit that does
+    // not bind, so the result still does not depend on the thread count).
+    // One cut short still ends whole and can only be kept if better; a
+    // start that took over half the limit would otherwise leave the rest of
+    // it unused (the U-shaped studio of outside_rooms_4: 15.5 of 30 s).
+    if ((opt.cancel && opt.cancel->load()) || opt.time_limit_s - Seconds(start) < kLaterStartShare * first_s) break;
     SolveOptions o = opt;
     o.seed = opt.seed + unsigned(k);
     // The second start builds its layout afresh (solver/constructive_start):
