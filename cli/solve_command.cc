@@ -102,7 +102,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
   cmd->add_option("--starts", o->starts,
                   "independent starts, seeds N, N+1, ..., from the input but the second, which solves a layout built "
                   "afresh (docs/solver.md \"Starts\"); the best is kept (default 3; a start after the first begins "
-                  "only with the first one's time still left)")
+                  "only with half the first one's time still left)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--search-radius", o->search_radius,
                   "a search candidate's solve frees the moved items and those within this many metres of them "

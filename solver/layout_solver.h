@@ -42,7 +42,7 @@ struct SolveOptions {
   // the second, which solves a layout built afresh (solver/constructive_start):
   // the search is local, and where it starts decides which layout a crowded
   // room ends in. The best (by the hygiene stage's order) is kept. A start after the
-  // first begins only with at least the first one's time left, and none
+  // first begins only with at least half the first one's time left, and none
   // once a start meets every numeric constraint and hygiene goal.
   int starts = 1;  // the commands (f2s solve, f2s design) use kCommandStarts
   // Set (by a signal handler, another thread) to stop the solve at its next
