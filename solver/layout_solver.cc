@@ -12,9 +12,9 @@
 #include <thread>
 
 #include "checks/layout.h"
+#include "costs/relation_costs.h"
 #include "dsl/scene_io.h"
 #include "solver/constructive_start.h"
-#include "costs/relation_costs.h"
 #include "solver/hygiene.h"
 #include "solver/lexicographic.h"
 #include "solver/move_util.h"
