@@ -100,7 +100,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
                   "search (and hygiene) rounds without an accepted move before the stage stops")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--starts", o->starts,
-                  "independent starts, seeds N, N+1, ..., from the input but the second, which solves a layout built "
+                  "independent starts, seeds N, N+1, ..., from the input but the third, which solves a layout built "
                   "afresh (docs/solver.md \"Starts\"); the best is kept (default 3; a start after the first begins "
                   "only with half the first one's time still left)")
       ->check(CLI::Range(1, 100));

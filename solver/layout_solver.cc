@@ -842,6 +842,8 @@ bool StartBetter(const SolveResult& a, const SolveResult& b, int rank) {
 
 // The share of the first start's time a later one needs left to begin.
 constexpr double kLaterStartShare = 0.5;
+// The start (0-based) that solves a layout built afresh.
+constexpr int kBuiltStart = 2;
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
   const Clock::time_point start = Clock::now();
@@ -859,12 +861,16 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     if ((opt.cancel && opt.cancel->load()) || opt.time_limit_s - Seconds(start) < kLaterStartShare * first_s) break;
     SolveOptions o = opt;
     o.seed = opt.seed + unsigned(k);
-    // The second start builds its layout afresh (solver/constructive_start):
-    // the others solve from the input, each with its own seed.
+    // The third start builds its layout afresh (solver/constructive_start):
+    // the others solve from the input, each with its own seed. Two from the
+    // input come first: the input is what its author meant, and on the
+    // suites a built start was about as good as another seed (a basin no
+    // seed reaches, not a better method; docs/benchmarks.md, session 12).
+    const bool build = k == kBuiltStart;
     std::mt19937 build_rng(o.seed);
-    const Scene built = k == 1 ? ConstructiveLayout(input, room, set, &build_rng) : Scene{};
-    if (k == 1 && getenv("F2S_DUMP_BUILT")) WriteScene(built, getenv("F2S_DUMP_BUILT"));
-    SolveResult r = SolveOneStart(input, k == 1 ? built : input, room, set, o, start);
+    const Scene built = build ? ConstructiveLayout(input, room, set, &build_rng) : Scene{};
+    if (build && getenv("F2S_DUMP_BUILT")) WriteScene(built, getenv("F2S_DUMP_BUILT"));
+    SolveResult r = SolveOneStart(input, build ? built : input, room, set, o, start);
     ++starts;
     trials += r.search_trials;
     accepted += r.search_accepted;
@@ -872,7 +878,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
     timed_out = timed_out || r.timed_out;
     const bool better = StartBetter(r, best, opt.hygiene_rank);
     if (opt.verbose)
-      std::cerr << "f2s solve: start " << k + 1 << " (seed " << o.seed << (k == 1 ? ", built afresh" : "")
+      std::cerr << "f2s solve: start " << k + 1 << " (seed " << o.seed << (build ? ", built afresh" : "")
                 << "): numeric passes " << r.after.numeric_passed()
                 << (better ? ", the best so far" : ", kept the earlier") << "\n";
     if (better) {

@@ -39,7 +39,7 @@ struct SolveOptions {
   // only discrete moves (quarter turns, facing moves, square-up) turn them.
   bool hold_square_yaw = true;
   // Independent starts with seeds seed, seed + 1, ..., from the input but
-  // the second, which solves a layout built afresh (solver/constructive_start):
+  // the third, which solves a layout built afresh (solver/constructive_start):
   // the search is local, and where it starts decides which layout a crowded
   // room ends in. The best (by the hygiene stage's order) is kept. A start after the
   // first begins only with at least half the first one's time left, and none

@@ -779,7 +779,7 @@ TEST(Solver, TheLastPolishKeepsWhatTheHygieneStageWon) {
     }
 }
 
-// solver/constructive_start: a layout built afresh for the second start.
+// solver/constructive_start: a layout built afresh for the third start.
 // Five items piled on one spot come apart, each inside, on nothing, clear
 // of the door, the largest in a corner, the one a constraint sends to a
 // named wall against that wall, a fixed item where it stood and a lamp on
@@ -891,7 +891,7 @@ TEST(Solver, SameSeedSameSceneWhateverTheThreadCount) {
   opt.seed = 3;
   opt.time_limit_s = 1e6;  // a time limit would make the result depend on speed
   opt.search_rounds = 3;
-  opt.starts = 2;  // the second start too, as the commands run it
+  opt.starts = 2;  // a later start too (the built third one uses no threads; its own test checks its seed)
   opt.threads = 1;
   SolveResult a = SolveLayout(scene, room, set, opt);
   opt.threads = 3;
