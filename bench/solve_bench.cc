@@ -10,7 +10,7 @@
 //                                 checks passed
 //   BM_SolveGenerated/N           generate/room_generator.h rooms, N = 10, 25, 50, 100, 200
 //   BM_RepairGenerated/N          (seed 1, rectangular), solved and repaired
-//   BM_BuildStart/<example>       solver/constructive_start's layout for the second start
+//   BM_BuildStart/<example>       solver/constructive_start's layout for the third start
 //   BM_BuildStartGenerated/N      (seed 2), on the examples and the generated rooms up to
 //                                 kMaxConstructiveItems movable floor items
 //
