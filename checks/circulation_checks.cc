@@ -268,7 +268,7 @@ CheckResult CheckSightline(const Constraint& c, const CheckContext& ctx) {
 CheckResult CheckClearanceZone(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   std::string side_name = c.Str("side", "front");
-  Side side = side_name == "front" ? Side::kFront : side_name == "back" ? Side::kBack : side_name == "right" ? Side::kRight : Side::kLeft;
+  Side side = SideNamed(side_name);
   std::vector<int> allowed = c.HasSel("allow") ? ResolveItems(c.Sel("allow"), ctx.scene, ctx.set) : std::vector<int>{};
   double width = c.HasNum("width_m") ? c.Num("width_m") : 0.0;
   double worst = 0;

@@ -2,6 +2,7 @@
 // Oriented rectangles on the floor plane (an item's footprint, a clearance
 // box), templated on the scalar type.
 #include <array>
+#include <string>
 
 #include "geometry/pose.h"
 
@@ -32,6 +33,12 @@ using Box = Box2<double>;
 // side 0 front (+v), 1 back (-v), 2 right (+u), 3 left (-u). Width defaults
 // to that side's length when width <= 0. `gap` moves it off the face.
 enum class Side { kFront = 0, kBack = 1, kRight = 2, kLeft = 3 };
+
+// A side by its name in the constraint format ("front", "back", "right",
+// "left"; the kinds' enums admit no other).
+inline Side SideNamed(const std::string& name) {
+  return name == "back" ? Side::kBack : name == "right" ? Side::kRight : name == "left" ? Side::kLeft : Side::kFront;
+}
 
 template <typename T>
 Box2<T> SideBox(const Box2<T>& b, Side side, const T& depth, const T& width, const T& gap = T(0)) {

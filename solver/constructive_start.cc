@@ -116,8 +116,7 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
       }
     if (c.kind != "clearance_zone" || !c.HasSel("targets") || !c.HasNum("depth_m")) continue;
     AccessBox box;
-    const std::string side = c.Str("side", "front");
-    box.side = side == "back" ? Side::kBack : side == "left" ? Side::kLeft : side == "right" ? Side::kRight : Side::kFront;
+    box.side = SideNamed(c.Str("side", "front"));
     box.depth = c.Num("depth_m");
     box.width = c.HasNum("width_m") ? c.Num("width_m") : 0.0;
     if (c.HasSel("allow")) box.allowed = ResolveItems(c.Sel("allow"), scene, set);
@@ -135,10 +134,25 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
     access[i].push_back(std::move(front));
   }
   auto side_box = [](const Box& b, const AccessBox& a) { return SideBox(b, a.side, a.depth, a.width); };
-  auto footprint_of = [&](int j) {
+  // A placed item's footprint, as a box and a polygon, and its access boxes'
+  // polygons: fixed once it has its place, so taken once, not per candidate.
+  std::vector<Box> placed_box(n);
+  std::vector<std::vector<Vec2>> placed_poly(n);
+  std::vector<std::vector<std::vector<Vec2>>> placed_access(n);
+  auto settle = [&](int j) {
     const Item& o = scene.furniture[j];
-    return Footprint(o, Vec2(o.location.x(), o.location.z()), o.facing);
+    placed_box[j] = Footprint(o, Vec2(o.location.x(), o.location.z()), o.facing);
+    placed_poly[j] = BoxPolygon(placed_box[j]);
+    placed_access[j].clear();
+    for (const auto& a : access[j]) placed_access[j].push_back(BoxPolygon(side_box(placed_box[j], a)));
   };
+  // What a spot may not touch or stand in whatever is placed: radiators, the
+  // windows' 0.3 m fronts (for items above the sill).
+  std::vector<std::pair<const HeatSource*, std::vector<Vec2>>> radiators;
+  for (const auto& h : room.heat_sources) radiators.emplace_back(&h, BoxPolygon(h.footprint));
+  std::vector<std::pair<const Opening*, std::vector<Vec2>>> windows;
+  for (const auto& o : room.openings)
+    if (o.kind == OpeningKind::kWindow) windows.emplace_back(&o, BoxPolygon(room.OpeningFrontBox(o, 0.3, o.width)));
   // Low floor obstacles that have a place: what an access box must be free of.
   auto blocks = [&](int j, const std::vector<char>& placed) {
     const Item& o = scene.furniture[j];
@@ -147,6 +161,8 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
 
   std::vector<char> placed(n, 1);
   for (int i : movers) placed[i] = 0;
+  for (int j = 0; j < n; ++j)
+    if (placed[j]) settle(j);
   // Largest first; an item waits for its group's anchor.
   std::vector<int> order = movers;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area(a) > area(b); });
@@ -202,16 +218,14 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
       auto poly = BoxPolygon(box);
       // A radiator under a window is in the way as much as any item.
       bool on_radiator = false;
-      for (const auto& h : room.heat_sources)
-        on_radiator = on_radiator || (h.SolidAcross(it.bottom(), it.top()) &&
-                                      ConvexPenetration<double>(poly, BoxPolygon(h.footprint)) > -kMargin);
+      for (const auto& [h, hpoly] : radiators)
+        on_radiator = on_radiator || (h->SolidAcross(it.bottom(), it.top()) && ConvexPenetration<double>(poly, hpoly) > -kMargin);
       if (on_radiator) continue;
       double score = -kWallContact * WallContacts(box, room) * (0.5 + area(i) / max_area);
       for (const auto& r : rel[i]) {
         if (!placed[r.other]) continue;
         const Item& o = scene.furniture[r.other];
-        auto opoly = BoxPolygon(Footprint(o, Vec2(o.location.x(), o.location.z()), o.facing));
-        double d = ConvexConvexDistance(poly, opoly);
+        double d = ConvexConvexDistance(poly, placed_poly[r.other]);
         score += kAttraction * d;
         if (r.max_m >= 0) score += kRelated * std::max(0.0, d - r.max_m);
         if (r.face_other) {
@@ -225,9 +239,7 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
         if (!placed[j] || j == i) continue;
         for (const auto& r : rel[j]) {
           if (r.other != i || !r.face_other) continue;
-          const Item& o = scene.furniture[j];
-          Box ob = Footprint(o, Vec2(o.location.x(), o.location.z()), o.facing);
-          Vec2 oc(o.location.x(), o.location.z()), to = p - oc, front = ob.pose.ToWorld(0.0, 1.0) - oc;
+          const Vec2 oc = placed_box[j].pose.center(), to = p - oc, front = placed_box[j].pose.ToWorld(0.0, 1.0) - oc;
           if (to.norm() > 1e-6) score += kFacing * (1.0 - front.dot(to) / to.norm());
         }
       }
@@ -237,20 +249,18 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
         auto zpoly = BoxPolygon(zone);
         for (int j = 0; j < n && !blocked; ++j)
           blocked = j != i && blocks(j, placed) && std::find(a.allowed.begin(), a.allowed.end(), j) == a.allowed.end() &&
-                    ConvexPenetration<double>(zpoly, BoxPolygon(footprint_of(j))) > 0;
+                    ConvexPenetration<double>(zpoly, placed_poly[j]) > 0;
         if (blocked) score += kFrontBlocked;
       }
       for (int j = 0; j < n; ++j) {
         if (j == i || !placed[j] || access[j].empty()) continue;
-        for (const auto& a : access[j])
-          if (std::find(a.allowed.begin(), a.allowed.end(), i) == a.allowed.end() &&
-              ConvexPenetration<double>(poly, BoxPolygon(side_box(footprint_of(j), a))) > 0)
+        for (size_t k = 0; k < access[j].size(); ++k)
+          if (std::find(access[j][k].allowed.begin(), access[j][k].allowed.end(), i) == access[j][k].allowed.end() &&
+              ConvexPenetration<double>(poly, placed_access[j][k]) > 0)
             score += kReserved;
       }
-      for (const auto& o : room.openings)
-        if (o.kind == OpeningKind::kWindow && it.top() > o.sill() && it.bottom() < o.top &&
-            ConvexPenetration<double>(poly, BoxPolygon(room.OpeningFrontBox(o, 0.3, o.width))) > 0)
-          score += kWindow;
+      for (const auto& [o, wpoly] : windows)
+        if (it.top() > o->sill() && it.bottom() < o->top && ConvexPenetration<double>(poly, wpoly) > 0) score += kWindow;
       if (entry) score += kEntryKeep * std::max(0.0, 1.2 - PointConvexDistance(entry_point, poly)) * std::max(1.0, area(i));
       score += kStay * (p - input_p).norm() + Uniform(rng, 0.0, kNoise);
       if (score < best_score) {
@@ -261,6 +271,7 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
     }
     if (best_score < 1e17) PlaceItem(&scene, i, best_p.x(), best_p.y(), best_f);
     placed[i] = 1;
+    settle(i);
   }
   return scene;
 }

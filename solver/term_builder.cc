@@ -382,8 +382,7 @@ struct Builder {
   }
 
   void ClearanceZone() {
-    std::string sn = con->Str("side", "front");
-    Side side = sn == "front" ? Side::kFront : sn == "back" ? Side::kBack : sn == "right" ? Side::kRight : Side::kLeft;
+    Side side = SideNamed(con->Str("side", "front"));
     std::vector<int> allowed = con->HasSel("allow") ? ResolveItems(con->Sel("allow"), scene, set) : std::vector<int>{};
     double width = con->HasNum("width_m") ? con->Num("width_m") : 0.0;
     for (int t : TargetItems(*con, "targets", *ctx, "")) {
