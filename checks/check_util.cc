@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dsl/resolve.h"
+#include "geometry/distance.h"
 #include "geometry/free_space.h"
 
 namespace f2s {
@@ -95,6 +96,19 @@ std::vector<Vec2> ZoneHull(const Zone& z, const CheckContext& ctx) {
     for (int i : ClusterItems(*c, ctx.scene))
       for (const auto& p : ctx.Footprint(i)) pts.push_back(p);
   return ConvexHull(pts);
+}
+
+bool CanBlockSightline(const Constraint& c, const CheckContext& ctx, int i, const Vec2& a, const Vec2& b,
+                       const std::vector<int>& end_roots) {
+  const ItemGeom& g = ctx.layout.items[i];
+  const double h = c.Num("height_m");
+  const std::string& category = ctx.scene.furniture[i].category;
+  if (std::find(end_roots.begin(), end_roots.end(), ctx.SupportRoot(i)) != end_roots.end()) return false;
+  if (g.bottom > h || g.top < h || category == "rug") return false;
+  if (category == "curtain")
+    for (auto [key, at] : {std::make_pair("from", &a), std::make_pair("to", &b)})
+      if (c.Sel(key)[0].kind == SelectorKind::kWindow && PointConvexDistance(*at, ctx.Footprint(i)) < 0.3) return false;
+  return true;
 }
 
 bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out) {

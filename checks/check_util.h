@@ -26,6 +26,12 @@ std::vector<int> TargetItems(const Constraint& c, const std::string& key, const 
 // A selector as one point: an item's footprint centre, a door's approach
 // point 0.5 m inside, a window's centre on the inner face, a zone's centre.
 bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out);
+// Whether item `i` can block the sightline `c` from a to b at `height`:
+// not an end (or on one), not a rug, within the height, and not a curtain
+// within 0.3 m of a window end (a view of a window looks past its own
+// curtain, drawn open, as window_clear and wall_mount_solid exempt it).
+bool CanBlockSightline(const Constraint& c, const CheckContext& ctx, int i, const Vec2& a, const Vec2& b,
+                       const std::vector<int>& end_roots);
 // A selector as a path end for a disc of diameter `width` (spec: door
 // segment across the width at depth w/2 + 1 cm; an item's access side at
 // depth max(0.3, w/2 + 1 cm); a zone within 0.3 m of its geometry).

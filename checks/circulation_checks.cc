@@ -238,8 +238,7 @@ CheckResult CheckSightline(const Constraint& c, const CheckContext& ctx) {
   double h = c.Num("height_m");
   double blocked = 0;
   for (const auto& g : ctx.layout.items) {
-    if (std::find(ends.begin(), ends.end(), ctx.SupportRoot(g.index)) != ends.end()) continue;
-    if (g.bottom > h || g.top < h || ctx.scene.furniture[g.index].category == "rug") continue;
+    if (!CanBlockSightline(c, ctx, g.index, a, b, ends)) continue;
     double len = SegmentLengthInConvex(a, b, ctx.Footprint(g.index));
     if (len > 1e-6) {
       blocked += len;

@@ -120,29 +120,39 @@ CheckResult CheckAligned(const Constraint& c, const CheckContext& ctx) {
   return r;
 }
 
+// Each of the constraint's clusters: its members within the radius of the
+// anchor, no foreign obstacle between; measured is the worst over them.
 CheckResult CheckClusterCoherent(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
-  const Cluster* cl = ctx.set.FindCluster(c.Str("cluster"));
-  auto items = ClusterItems(*cl, ctx.scene);
-  int anchor = ctx.scene.ItemIndex(cl->anchor);
-  double radius = c.Num("radius_m");
+  const double radius = c.Num("radius_m");
   double worst = 0, excess = 0;
-  auto anchor_poly = ctx.Footprint(anchor);
-  Vec2 ac = ctx.layout.items[anchor].box.pose.center();
+  std::string worst_anchor;
   Json intruders = Json::array();
-  for (int i : items) {
-    if (i == anchor) continue;
-    double d = ShapeDistance(ctx.Footprint(i), anchor_poly);
-    if (d > radius + kContactTolerance) AddOffender(&r, ctx.Name(i));
-    excess += std::max(0.0, d - radius);
-    worst = std::max(worst, d);
-    // A foreign obstacle on the segment between anchor and member.
-    Vec2 mc = ctx.layout.items[i].box.pose.center();
-    for (const auto& g : ctx.layout.items) {
-      if (!g.obstacle || std::find(items.begin(), items.end(), g.index) != items.end()) continue;
-      if (SegmentLengthInConvex(ac, mc, ctx.Footprint(g.index)) > 0.05) {
-        AddOffender(&r, ctx.Name(g.index));
-        intruders.push_back({{"between", ctx.Name(i)}, {"item", ctx.Name(g.index)}});
+  for (const auto& id : c.ClusterIds()) {
+    const Cluster* cl = ctx.set.FindCluster(id);
+    const int anchor = cl ? ctx.scene.ItemIndex(cl->anchor) : -1;
+    if (anchor < 0) continue;
+    auto items = ClusterItems(*cl, ctx.scene);
+    auto anchor_poly = ctx.Footprint(anchor);
+    Vec2 ac = ctx.layout.items[anchor].box.pose.center();
+    if (worst_anchor.empty()) worst_anchor = cl->anchor;
+    for (int i : items) {
+      if (i == anchor) continue;
+      double d = ShapeDistance(ctx.Footprint(i), anchor_poly);
+      if (d > radius + kContactTolerance) AddOffender(&r, ctx.Name(i));
+      excess += std::max(0.0, d - radius);
+      if (d > worst) {
+        worst = d;
+        worst_anchor = cl->anchor;
+      }
+      // A foreign obstacle on the segment between anchor and member.
+      Vec2 mc = ctx.layout.items[i].box.pose.center();
+      for (const auto& g : ctx.layout.items) {
+        if (!g.obstacle || std::find(items.begin(), items.end(), g.index) != items.end()) continue;
+        if (SegmentLengthInConvex(ac, mc, ctx.Footprint(g.index)) > 0.05) {
+          AddOffender(&r, ctx.Name(g.index));
+          intruders.push_back({{"between", ctx.Name(i)}, {"item", ctx.Name(g.index)}});
+        }
       }
     }
   }
@@ -154,7 +164,7 @@ CheckResult CheckClusterCoherent(const Constraint& c, const CheckContext& ctx) {
     r.total_excess += 0.05 * double(intruders.size());
     r.data["intruders"] = intruders;
   }
-  r.detail = "farthest member " + Fmt(worst) + " m from " + cl->anchor + (intruders.empty() ? "" : "; foreign items between members");
+  r.detail = "farthest member " + Fmt(worst) + " m from " + worst_anchor + (intruders.empty() ? "" : "; foreign items between members");
   return r;
 }
 

@@ -82,6 +82,9 @@ struct Constraint {
   std::string Str(const std::string& key, const std::string& def = "") const;
   bool Flag(const std::string& key) const;
   bool InMode(const std::string& mode) const;
+  // cluster_coherent's clusters: `cluster`, then every `cluster:<id>` of
+  // `targets` (a selector or a list, as everywhere), each once.
+  std::vector<std::string> ClusterIds() const;
 };
 
 struct ConstraintSet {

@@ -35,6 +35,15 @@ bool Constraint::InMode(const std::string& mode) const {
   return modes.empty() || std::find(modes.begin(), modes.end(), mode) != modes.end();
 }
 
+std::vector<std::string> Constraint::ClusterIds() const {
+  std::vector<std::string> ids;
+  if (!Str("cluster").empty()) ids.push_back(Str("cluster"));
+  if (HasSel("targets"))
+    for (const auto& s : Sel("targets"))
+      if (s.kind == SelectorKind::kCluster && std::find(ids.begin(), ids.end(), s.name) == ids.end()) ids.push_back(s.name);
+  return ids;
+}
+
 const Persona* ConstraintSet::FindPersona(const std::string& id) const {
   for (const auto& p : personas) if (p.id == id) return &p;
   return nullptr;
@@ -370,7 +379,20 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
       if (z.Has("size_m")) {
         std::tie(zone.width, zone.depth) = ParseSize(z.At("size_m"), set, "", "size_m", nullptr);
       }
-      if (z.Has("max_distance_m")) zone.max_distance = z.At("max_distance_m").NonNegativeNumber();
+      if (z.Has("max_distance_m")) {
+        // A number or a persona reference, as the zone's size_m sides.
+        auto m = z.At("max_distance_m");
+        if (m.json().is_string()) {
+          ParamValue pv;
+          std::string err = ResolvePersonaRef(set, m.String(), "", &pv);
+          if (!err.empty()) m.Fail(err);
+          if (pv.is_range) m.Fail("\"" + m.String() + "\" is a range; use \".min\" or \".max\" for a number");
+          if (pv.value() < 0) m.Fail("expected a non-negative distance, got " + std::to_string(pv.value()));
+          zone.max_distance = pv.value();
+        } else {
+          zone.max_distance = m.NonNegativeNumber();
+        }
+      }
       if (z.Has("modes")) zone.modes = check_modes(z.At("modes"));
       set.zones.push_back(zone);
     }
@@ -473,15 +495,13 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
       c.At("min_m").Fail("min_m is larger than max_m");
     if (con.HasNum("angle_deg") && con.Num("angle_deg") > 180) c.At("angle_deg").Fail("expected an angle in [0, 180] degrees");
     if (con.kind == "cluster_coherent") {
-      std::string cl = con.Str("cluster");
-      if (cl.empty() && !con.HasSel("targets")) c.Fail("cluster_coherent needs \"cluster\" or \"targets\": \"cluster:<id>\"");
-      if (cl.empty()) {
-        const auto& t = con.Sel("targets");
-        if (t.size() != 1 || t[0].kind != SelectorKind::kCluster) c.At("targets").Fail("expected \"cluster:<id>\"");
-        cl = t[0].name;
-        con.strings["cluster"] = cl;
-      }
-      if (!set.FindCluster(cl)) c.Fail(UnknownRef(set, "cluster", cl));
+      if (con.Str("cluster").empty() && !con.HasSel("targets"))
+        c.Fail("cluster_coherent needs \"cluster\" or \"targets\": \"cluster:<id>\" or a list of them");
+      if (con.HasSel("targets"))
+        for (const auto& t : con.Sel("targets"))
+          if (t.kind != SelectorKind::kCluster) c.At("targets").Fail("expected \"cluster:<id>\" selectors");
+      for (const auto& cl : con.ClusterIds())
+        if (!set.FindCluster(cl)) c.Fail(UnknownRef(set, "cluster", cl));
     }
     if (con.kind == "workflow" && !con.HasSel("sequence")) {
       const Activity* act = con.activity.empty() ? nullptr : set.FindActivity(con.activity);
@@ -508,6 +528,24 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
         if (s.kind == SelectorKind::kCluster && !set.FindCluster(s.name)) where.Fail(UnknownRef(set, "cluster", s.name));
         if (s.kind == SelectorKind::kZone && !set.FindZone(s.name)) where.Fail(UnknownRef(set, "zone", s.name));
       }
+    // A constraint without modes of its own that names zones holds in the
+    // modes where one of them exists: not by night for a lounge that exists
+    // by day (a deployed bed may cover it then), still in each zone's modes
+    // for two zones kept apart that never exist at once.
+    if (con.modes.empty()) {
+      std::set<std::string> where;
+      bool everywhere = false, names_zone = false;
+      for (const auto& [key, sels] : con.selectors)
+        for (const auto& s : sels)
+          if (const Zone* z = s.kind == SelectorKind::kZone ? set.FindZone(s.name) : nullptr) {
+            names_zone = true;
+            everywhere = everywhere || z->modes.empty();
+            where.insert(z->modes.begin(), z->modes.end());
+          }
+      if (names_zone && !everywhere)
+        for (const auto& m : set.modes)
+          if (where.count(m.id)) con.modes.push_back(m.id);
+    }
     set.constraints.push_back(con);
   }
   return set;

@@ -887,8 +887,12 @@ class ScriptedPolicy : public RepairPolicy {
   }
 
   void ClusterCoherent(const CheckContext& ctx, const Constraint& c, const CheckResult& r, std::vector<Candidate>* out) const {
-    const Cluster* cl = ctx.set.FindCluster(c.Str("cluster"));
-    if (!cl) return;
+    for (const auto& id : c.ClusterIds())
+      if (const Cluster* cl = ctx.set.FindCluster(id)) ClusterCoherent(ctx, c, r, *cl, out);
+  }
+  void ClusterCoherent(const CheckContext& ctx, const Constraint& c, const CheckResult& r, const Cluster& cluster,
+                       std::vector<Candidate>* out) const {
+    const Cluster* cl = &cluster;
     auto items = ClusterItems(*cl, ctx.scene);
     int anchor = Index(ctx, cl->anchor);
     if (anchor < 0) return;
@@ -915,7 +919,7 @@ class ScriptedPolicy : public RepairPolicy {
       Vec2 ac = ctx.layout.items[anchor].box.pose.center();
       for (const auto& e : r.data["intruders"]) {
         int member = Index(ctx, e.value("between", "")), intr = Root(ctx, Index(ctx, e.value("item", "")));
-        if (member < 0 || intr < 0) continue;
+        if (member < 0 || intr < 0 || std::find(items.begin(), items.end(), member) == items.end()) continue;
         OffSegment(ctx, intr, ac, ctx.layout.items[member].box.pose.center(), "the " + cl->id + " cluster", out);
       }
     }

@@ -250,7 +250,15 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
     if (c->kind == "near" || c->kind == "facing" || c->kind == "cluster_coherent") {
       int b = -1;
       if (c->kind == "cluster_coherent") {
-        if (const Cluster* cl = set.FindCluster(c->Str("cluster"))) {
+        // The cluster of the first offender that is one of its members.
+        const Cluster* cl = nullptr;
+        for (const auto& id : c->ClusterIds()) {
+          const Cluster* k = set.FindCluster(id);
+          if (!k || cl) continue;
+          for (int i : who)
+            if (std::find(k->members.begin(), k->members.end(), scene.furniture[i].name) != k->members.end()) cl = k;
+        }
+        if (cl) {
           b = scene.ItemIndex(cl->anchor);
           // Only the cluster's own members are brought in; foreign items between them are the nudge's.
           who.erase(std::remove_if(who.begin(), who.end(),

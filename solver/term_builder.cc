@@ -444,11 +444,13 @@ struct Builder {
   }
 
   void ClusterTerm() {
-    const f2s::Cluster* cl = set.FindCluster(con->Str("cluster"));
-    if (!cl) return;
-    int anchor = scene.ItemIndex(cl->anchor);
-    for (int i : ClusterItems(*cl, scene))
-      if (i != anchor) WithinGap(i, anchor, 0.0, con->Num("radius_m"));
+    for (const auto& id : con->ClusterIds()) {
+      const f2s::Cluster* cl = set.FindCluster(id);
+      const int anchor = cl ? scene.ItemIndex(cl->anchor) : -1;
+      if (anchor < 0) continue;
+      for (int i : ClusterItems(*cl, scene))
+        if (i != anchor) WithinGap(i, anchor, 0.0, con->Num("radius_m"));
+    }
   }
   void Viewing() {
     auto viewers = TargetItems(*con, "viewer", *ctx, "");
@@ -609,14 +611,12 @@ struct Builder {
     if (d.norm() < 1e-6) return;
     Vec2 m = 0.5 * (a + b);
     Box seg{Pose2<double>{m.x(), m.y(), std::atan2(d.x(), d.y())}, 0.02, 0.5 * d.norm()};
-    std::set<int> ends;
-    for (int i : ResolveItems(con->Sel("from"), scene, set)) ends.insert(poses->RootOf(i));
-    for (int i : ResolveItems(con->Sel("to"), scene, set)) ends.insert(poses->RootOf(i));
-    double h = con->Num("height_m");
-    for (const auto& g : layout->items) {
-      if (ends.count(poses->RootOf(g.index)) || g.bottom > h || g.top < h || scene.furniture[g.index].category == "rug") continue;
-      Add(BoxPolygonOverlapCost::Create(Shape(g.index), BoxPolygon(seg), 0.01), {Slot(g.index)});
-    }
+    std::vector<int> ends = ResolveItems(con->Sel("from"), scene, set);
+    for (int i : ResolveItems(con->Sel("to"), scene, set)) ends.push_back(i);
+    for (int& i : ends) i = ctx->SupportRoot(i);
+    for (const auto& g : layout->items)
+      if (CanBlockSightline(*con, *ctx, g.index, a, b, ends))
+        Add(BoxPolygonOverlapCost::Create(Shape(g.index), BoxPolygon(seg), 0.01), {Slot(g.index)});
   }
 
   void Dispatch() {

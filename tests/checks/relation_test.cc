@@ -203,6 +203,21 @@ TEST(ClusterCoherent, FarMemberOrForeignItemBetweenFails) {
   EXPECT_EQ(between.data["intruders"][0]["between"], "cabinet");
 }
 
+TEST(ClusterCoherent, AListOfClustersHoldsEachToTheRadius) {
+  // Two clusters of the same desk: the chair's (0.15 m) passes 0.5 m, the
+  // cabinet's (0.65 m) does not; together they fail by the cabinet.
+  Json clusters = Json{{"clusters", Json::array({{{"id", "seat"}, {"anchor", "desk"}, {"members", {"chair"}}},
+                                                 {{"id", "store"}, {"anchor", "desk"}, {"members", {"cabinet"}}}})}};
+  Json both = Json::array({"cluster:seat", "cluster:store"});
+  CheckResult r = CheckOne(DeskCluster(false), K("cluster_coherent", "S3", {{"targets", both}, {"radius_m", 0.5}}), clusters);
+  EXPECT_TRUE(r.fail());
+  EXPECT_NEAR(r.measured, 0.65, 1e-9);
+  EXPECT_THAT(r.offenders, ElementsAre("cabinet"));
+  CheckResult seat = CheckOne(DeskCluster(false), K("cluster_coherent", "S3", {{"targets", "cluster:seat"}, {"radius_m", 0.5}}), clusters);
+  EXPECT_TRUE(seat.pass());
+  EXPECT_NEAR(seat.measured, 0.15, 1e-9);
+}
+
 // ------------------------------------------------------------------ sightline
 
 Json SightScene(double blocker_height) {
@@ -258,6 +273,24 @@ TEST(Sightline, WallsScreenAViewAcrossTheMissingQuarterOfAnLShape) {
   CheckResult open = CheckOne(scene, K("sightline", "A2", {{"from", "point:[1.5, -1]"}, {"to", "point:[-1, -1]"}, {"clear", true}}));
   EXPECT_TRUE(open.pass()) << open.detail;
   EXPECT_NEAR(open.data["through_walls_m"].get<double>(), 0.0, 1e-12);
+}
+
+// A view of a window looks past the window's own curtain (hung 1.4 m wide
+// across the north window, 0.9-2.3 m up), not past a curtain elsewhere on
+// the line or a wardrobe.
+TEST(Sightline, AWindowsOwnCurtainDoesNotBlockTheViewOfIt) {
+  Json window = OpeningEntry("window_n", "window", 0, -2.05, 1.0, 0.9, 2.1, 180);
+  Json curtain = With(Placed("wall", "curtain", 0, 1.6, -1.95, 1.4, 1.4, 0.1), "category", "curtain");
+  Json view = K("sightline", "A2", {{"from", "point:[0, 1.5]"}, {"to", "window:window_n"}, {"clear", true}});
+  CheckResult r = CheckOne(SceneJson(Room4(Json::array({window})), Json::array({curtain})), view);
+  EXPECT_TRUE(r.pass()) << r.detail;
+  // The same curtain hung as a screen mid-room blocks; so does a wardrobe at the window.
+  Json screen = With(Placed("floor", "curtain", 0, 1.0, 0, 1.4, 2.0, 0.1), "category", "curtain");
+  EXPECT_TRUE(CheckOne(SceneJson(Room4(Json::array({window})), Json::array({screen})), view).fail());
+  Json wardrobe = Floor("wardrobe", 0, -1.7, 1.0, 0.6, 2.0);
+  CheckResult w = CheckOne(SceneJson(Room4(Json::array({window})), Json::array({curtain, wardrobe})), view);
+  EXPECT_TRUE(w.fail());
+  EXPECT_THAT(w.offenders, ElementsAre("wardrobe"));
 }
 
 // ------------------------------------------------------------- clearance_zone

@@ -264,6 +264,8 @@ TEST(BadInputInline, KindSpecificRules) {
   ExpectError(Constraints({cl}), "/constraints/0", "cluster_coherent needs \"cluster\"");
   Json cl2 = {{"id", "c"}, {"criterion", "S3"}, {"kind", "cluster_coherent"}, {"cluster", "nope"}};
   ExpectError(Constraints({cl2}), "/constraints/0", "unknown cluster \"nope\"");
+  Json cl3 = {{"id", "c"}, {"criterion", "S3"}, {"kind", "cluster_coherent"}, {"targets", {"cluster:nope", "desk"}}};
+  ExpectError(Constraints({cl3}), "/constraints/0/targets", "expected \"cluster:<id>\" selectors");
   Json wf = {{"id", "w"}, {"criterion", "A3"}, {"kind", "workflow"}};
   ExpectError(Constraints({wf}), "/constraints/0", "workflow needs \"sequence\" or an \"activity\" with a sequence");
   Json reach = {{"id", "r"}, {"criterion", "E3"}, {"kind", "reach"}, {"targets", "desk"}, {"persona", "ghost"}};

@@ -134,6 +134,17 @@ TEST(PersonaResolution, SizeSidesMayBeReferences) {
   EXPECT_EQ(set.constraints[0].sources.at("size_m[0]"), "persona:rider.turning_diameter_m");
   EXPECT_DOUBLE_EQ(set.zones[0].depth, turn);
   EXPECT_DOUBLE_EQ(set.zones[0].width, 1.2);
+  // The zone's max_distance_m too.
+  file["zones"][0]["max_distance_m"] = "persona:rider.turning_diameter_m";
+  EXPECT_DOUBLE_EQ(ParseConstraints(file, "t.json").zones[0].max_distance, turn);
+  file["zones"][0]["max_distance_m"] = "persona:owner.seat_height_m";
+  try {
+    ParseConstraints(file, "t.json");
+    ADD_FAILURE() << "a range as a zone's distance was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/zones/0/max_distance_m"), std::string::npos) << e.what();
+  }
+  file["zones"][0]["max_distance_m"] = 1.0;
   file["constraints"][0]["size_m"] = {"persona:owner.seat_height_m", 1.0};
   try {
     ParseConstraints(file, "t.json");
