@@ -528,24 +528,6 @@ ConstraintSet ParseConstraints(const Json& j, const std::string& file) {
         if (s.kind == SelectorKind::kCluster && !set.FindCluster(s.name)) where.Fail(UnknownRef(set, "cluster", s.name));
         if (s.kind == SelectorKind::kZone && !set.FindZone(s.name)) where.Fail(UnknownRef(set, "zone", s.name));
       }
-    // A constraint without modes of its own that names zones holds in the
-    // modes where one of them exists: not by night for a lounge that exists
-    // by day (a deployed bed may cover it then), still in each zone's modes
-    // for two zones kept apart that never exist at once.
-    if (con.modes.empty()) {
-      std::set<std::string> where;
-      bool everywhere = false, names_zone = false;
-      for (const auto& [key, sels] : con.selectors)
-        for (const auto& s : sels)
-          if (const Zone* z = s.kind == SelectorKind::kZone ? set.FindZone(s.name) : nullptr) {
-            names_zone = true;
-            everywhere = everywhere || z->modes.empty();
-            where.insert(z->modes.begin(), z->modes.end());
-          }
-      if (names_zone && !everywhere)
-        for (const auto& m : set.modes)
-          if (where.count(m.id)) con.modes.push_back(m.id);
-    }
     set.constraints.push_back(con);
   }
   return set;

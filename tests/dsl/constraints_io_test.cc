@@ -137,32 +137,6 @@ TEST(ConstraintsLoad, ClusterCoherentTakesAListOfClusters) {
   EXPECT_EQ(set.constraints[0].ClusterIds(), (std::vector<std::string>{"work", "rest"}));
 }
 
-// A zone exists in its modes: a constraint naming zones, with no modes of
-// its own, holds where one of them exists; modes written on the constraint
-// are kept as written.
-TEST(ConstraintsLoad, ZoneConstraintsHoldWhereTheirZonesExist) {
-  Json apart = {{"id", "apart"}, {"criterion", "A4"}, {"kind", "zone_separation"}, {"a", "zone:lounge"},
-                {"b", "zone:craft"}, {"min_m", 0.5}};
-  Json lounge_free = {{"id", "free"}, {"criterion", "A1"}, {"kind", "zone_free"}, {"targets", "zone:lounge"}};
-  Json written = apart;
-  written["id"] = "written";
-  written["modes"] = {"craft"};
-  Json file = Minimal(Json::array({apart, lounge_free, written}));
-  file["modes"] = {{{"id", "day"}}, {{"id", "craft"}}, {{"id", "night"}}};
-  file["clusters"] = {{{"id", "sofa"}, {"anchor", "sofa_bed"}}, {{"id", "work"}, {"anchor", "desk"}}};
-  file["zones"] = {{{"id", "lounge"}, {"cluster", "sofa"}, {"modes", {"day", "craft"}}},
-                   {{"id", "craft"}, {"cluster", "work"}, {"modes", {"craft", "night"}}}};
-  file["zones"][1]["modes"] = {"craft"};
-  ConstraintSet set = ParseConstraints(file, "t.json");
-  EXPECT_EQ(Find(set, "apart")->modes, (std::vector<std::string>{"day", "craft"}));  // not by night
-  EXPECT_EQ(Find(set, "free")->modes, (std::vector<std::string>{"day", "craft"}));
-  EXPECT_EQ(Find(set, "written")->modes, std::vector<std::string>{"craft"});
-  EXPECT_FALSE(Find(set, "apart")->InMode("night"));
-  // A zone of every mode: every mode.
-  file["zones"][1].erase("modes");
-  EXPECT_TRUE(ParseConstraints(file, "t.json").constraints[0].modes.empty());
-}
-
 TEST(ConstraintsLoad, FileWithoutModesHasOneImplicitMode) {
   ConstraintSet set = ParseConstraints(Minimal(Json::array()), "t.json");
   ASSERT_EQ(set.modes.size(), 1u);
