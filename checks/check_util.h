@@ -26,8 +26,9 @@ std::vector<int> TargetItems(const Constraint& c, const std::string& key, const 
 // A selector as one point: an item's footprint centre, a door's approach
 // point 0.5 m inside, a window's centre on the inner face, a zone's centre.
 bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out);
-// Whether item `i` can block the sightline `c` from a to b at `height`:
-// not an end (or on one), not a rug, within the height, and not a curtain
+// Whether item `i` can block the sightline `c` from a to b at its
+// `height_m`: not an end (`end_roots`: the ends' support roots) nor on
+// one, not a rug, spanning that height, and not a curtain
 // within 0.3 m of a window end (a view of a window looks past its own
 // curtain, drawn open, as window_clear and wall_mount_solid exempt it).
 bool CanBlockSightline(const Constraint& c, const CheckContext& ctx, int i, const Vec2& a, const Vec2& b,
