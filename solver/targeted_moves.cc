@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/distance.h"
+#include "geometry/pose.h"
 #include "geometry/sat.h"
 #include "solver/group_moves.h"
 #include "solver/move_util.h"
@@ -230,6 +231,32 @@ std::vector<int> OffenderItems(const Scene& scene, const CheckResult& r) {
   return out;
 }
 
+// The movable floor items covering a path's `point:` end: within half the
+// path's width (+1 cm) of the point, as a box test in the item's frame. No
+// path reaches a point under a bed, and a nudge rarely takes the bed off it.
+struct CoveredEnd {
+  int item;
+  Vec2 point;
+};
+std::vector<CoveredEnd> CoveredPointEnds(const Scene& scene, const Constraint& c) {
+  std::vector<CoveredEnd> out;
+  const double r = 0.5 * c.Num("min_width_m") + 0.01;
+  for (const char* key : {"from", "to"}) {
+    if (!c.HasSel(key)) continue;
+    for (const auto& s : c.Sel(key)) {
+      if (s.kind != SelectorKind::kPoint) continue;
+      for (int i = 0; i < int(scene.furniture.size()); ++i) {
+        const Item& it = scene.furniture[i];
+        if (!FloorMovable(it) || it.category == "rug") continue;
+        Vec2 local = PoseFromFacing(it.location.x(), it.location.z(), it.facing).ToLocal(s.point);
+        if (std::abs(local.x()) < 0.5 * it.dimensions.x() + r && std::abs(local.y()) < 0.5 * it.dimensions.z() + r)
+          out.push_back({i, s.point});
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room, const ConstraintSet& set,
@@ -408,6 +435,29 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
       m.description = "part " + A.name + " from " + scene.furniture[b].name + " (" + r.id + ")";
       done = true;
+    } else if (c->kind == "path_clearance" && !CoveredPointEnds(scene, *c).empty() && UniformInt(rng, 2) == 0) {
+      // Take the item off a path's point end (one time in two; the other
+      // moves for the path's offenders the rest): the shortest of the four
+      // shifts along its own axes that leave the point half the path's
+      // width clear of it (one of the two shortest, at random).
+      const auto ends = CoveredPointEnds(scene, *c);
+      const CoveredEnd& e = ends[UniformInt(rng, int(ends.size()))];
+      const Item& A = scene.furniture[e.item];
+      const Pose2<double> pose = PoseFromFacing(A.location.x(), A.location.z(), A.facing);
+      const Vec2 local = pose.ToLocal(e.point);
+      const double clear = 0.5 * c->Num("min_width_m") + 0.01;
+      const double hw = 0.5 * A.dimensions.x() + clear, hd = 0.5 * A.dimensions.z() + clear;
+      std::vector<Vec2> shifts = {{local.x() - hw, 0}, {local.x() + hw, 0}, {0, local.y() - hd}, {0, local.y() + hd}};
+      std::sort(shifts.begin(), shifts.end(), [](const Vec2& a, const Vec2& b) { return a.norm() < b.norm(); });
+      if (UniformInt(rng, 2) == 1) std::swap(shifts[0], shifts[1]);
+      for (const Vec2& d : shifts) {
+        Vec2 p = pose.ToWorld(d.x(), d.y());
+        if (!Fits(m.scene, room, e.item, p, A.facing, 0.01)) continue;
+        PlaceItem(&m.scene, e.item, p.x(), p.y(), A.facing);
+        m.description = "take " + A.name + " off the end of " + r.id;
+        done = true;
+        break;
+      }
     } else if (c->kind == "navigable" && r.data.contains("pockets") && r.data["pockets"].size() > 0 &&
                UniformInt(rng, 2) == 0) {
       // Close a pocket instead of opening it: an item it borders slid into

@@ -607,6 +607,34 @@ TEST(Solver, AWallShelfOutOfReachIsHungLower) {
   EXPECT_TRUE(ResultOf(r.after, "reach").pass()) << ResultOf(r.after, "reach").detail;
 }
 
+// A path to a fixed point the bed stands on: no path reaches it, and an
+// aimed move takes the bed off it along one of its axes, the point then
+// half the path's width clear and the path passing.
+TEST(Solver, ABedIsTakenOffAPathsPointEnd) {
+  Json cons = BasicConstraints();
+  cons.push_back({{"id", "bedside"}, {"criterion", "E1"}, {"kind", "path_clearance"}, {"from", "door:door_main"},
+                  {"to", "point:[0.3, -0.6]"}, {"min_width_m", 0.6}});
+  Case c = MakeCase(4.0, 3.5, {{"bed", 0.0, -0.6, 1.4, 2.0, 180}}, cons);
+  Evaluation before = Evaluate(c.scene, c.room, c.set);
+  ASSERT_TRUE(before.t1_all_pass());
+  const CheckResult path = ResultOf(before, "bedside");
+  ASSERT_TRUE(path.fail()) << path.detail;
+  int taken = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    std::mt19937 rng(seed);
+    for (const Move& m : ProposeTargetedMoves(c.scene, c.room, c.set, before, path.tier, &rng, 2)) {
+      if (m.description != "take bed off the end of bedside") continue;
+      ++taken;
+      const Item& bed = m.scene.furniture[0];
+      Vec2 local = PoseFromFacing(bed.location.x(), bed.location.z(), bed.facing).ToLocal(Vec2(0.3, -0.6));
+      EXPECT_TRUE(std::abs(local.x()) >= 0.7 + 0.3 - 1e-9 || std::abs(local.y()) >= 1.0 + 0.3 - 1e-9)
+          << local.transpose();
+      EXPECT_TRUE(ResultOf(Evaluate(m.scene, c.room, c.set), "bedside").pass());
+    }
+  }
+  EXPECT_GT(taken, 0);
+}
+
 TEST(Solver, NavigabilityOpensOrClosesAPocketBehindASofa) {
   // A sofa 0.8 m off the north wall, a cabinet closing the strip behind it
   // at its west end, the east wall at the other: a disc's centre fits in
