@@ -231,9 +231,9 @@ std::vector<int> OffenderItems(const Scene& scene, const CheckResult& r) {
   return out;
 }
 
-// The movable floor items covering a path's `point:` end: within half the
-// path's width (+1 cm) of the point, as a box test in the item's frame. No
-// path reaches a point under a bed, and a nudge rarely takes the bed off it.
+// The movable floor items covering a path's `point:` end: footprint within
+// half the path's width (+1 cm) of the point. No path reaches a point under
+// a bed, and a nudge rarely takes the bed off it.
 struct CoveredEnd {
   int item;
   Vec2 point;
@@ -248,9 +248,9 @@ std::vector<CoveredEnd> CoveredPointEnds(const Scene& scene, const Constraint& c
       for (int i = 0; i < int(scene.furniture.size()); ++i) {
         const Item& it = scene.furniture[i];
         if (!FloorMovable(it) || it.category == "rug") continue;
-        Vec2 local = PoseFromFacing(it.location.x(), it.location.z(), it.facing).ToLocal(s.point);
-        if (std::abs(local.x()) < 0.5 * it.dimensions.x() + r && std::abs(local.y()) < 0.5 * it.dimensions.z() + r)
-          out.push_back({i, s.point});
+        const Box footprint{PoseFromFacing(it.location.x(), it.location.z(), it.facing), 0.5 * it.dimensions.x(),
+                            0.5 * it.dimensions.z()};
+        if (PointBoxSignedDistance(s.point, footprint) < r) out.push_back({i, s.point});
       }
     }
   }
@@ -273,6 +273,8 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
     if (!c) continue;
     Move m{"", scene};
     std::vector<int> who = OffenderItems(scene, r);
+    const std::vector<CoveredEnd> covered =
+        c->kind == "path_clearance" ? CoveredPointEnds(scene, *c) : std::vector<CoveredEnd>{};
     bool done = false;
     if (c->kind == "near" || c->kind == "facing" || c->kind == "cluster_coherent") {
       int b = -1;
@@ -435,13 +437,12 @@ std::vector<Move> ProposeTargetedMoves(const Scene& scene, const RoomModel& room
       PlaceItem(&m.scene, a, p.x(), p.y(), A.facing);
       m.description = "part " + A.name + " from " + scene.furniture[b].name + " (" + r.id + ")";
       done = true;
-    } else if (c->kind == "path_clearance" && !CoveredPointEnds(scene, *c).empty() && UniformInt(rng, 2) == 0) {
+    } else if (!covered.empty() && UniformInt(rng, 2) == 0) {
       // Take the item off a path's point end (one time in two; the other
       // moves for the path's offenders the rest): the shortest of the four
       // shifts along its own axes that leave the point half the path's
       // width clear of it (one of the two shortest, at random).
-      const auto ends = CoveredPointEnds(scene, *c);
-      const CoveredEnd& e = ends[UniformInt(rng, int(ends.size()))];
+      const CoveredEnd& e = covered[UniformInt(rng, int(covered.size()))];
       const Item& A = scene.furniture[e.item];
       const Pose2<double> pose = PoseFromFacing(A.location.x(), A.location.z(), A.facing);
       const Vec2 local = pose.ToLocal(e.point);
