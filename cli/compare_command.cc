@@ -1,5 +1,5 @@
 // f2s compare DIR... [--seeds K] [-o results/] [--policy-llm] [--replay t.jsonl]
-//   [--record t.jsonl] [--time-limit S] [--threads N] [--max-per-constraint N]
+//   [--record t.jsonl] [--time-limit S] [--threads N] [--starts N] [--max-per-constraint N]
 //   [--max-iterations N] [--no-html]
 //
 // The solver against the paper's repair loop on every case directory
@@ -25,7 +25,7 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
   struct Opts {
     std::vector<std::string> dirs;
     std::string out = "results", replay, record;
-    int seeds = 1, threads = DefaultSolverThreads(), per_constraint = 12, max_iterations = 2000;
+    int seeds = 1, threads = DefaultSolverThreads(), starts = kCommandStarts, per_constraint = 12, max_iterations = 2000;
     double time_limit = 30;
     bool policy_llm = false, no_html = false, quiet = false;
     llm::LlmOverrides llm;
@@ -36,6 +36,8 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
   cmd->add_option("-o,--output", o->out, "results directory (default results/)");
   cmd->add_option("--time-limit", o->time_limit, "solver seconds per run (default 30)")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->threads, "solver worker threads (default: the machine's cores, at most 4; the result does not depend on it)")->check(CLI::Range(1, 64));
+  // The solver runs as `f2s solve` does, so its rows are what a user of solve gets.
+  cmd->add_option("--starts", o->starts, "solver starts per run, as f2s solve --starts (default 3)")->check(CLI::Range(1, 100));
   cmd->add_option("--max-per-constraint", o->per_constraint, "repair actions per (constraint, mode) (default 12)")
       ->check(CLI::Range(0, 10000));
   cmd->add_option("--max-iterations", o->max_iterations, "repair actions per run (default 2000)")->check(CLI::Range(0, 1000000));
@@ -59,6 +61,7 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
     co.seeds = o->seeds;
     co.solve.time_limit_s = o->time_limit;
     co.solve.threads = o->threads;
+    co.solve.starts = o->starts;
     co.repair.max_actions_per_constraint = o->per_constraint;
     co.repair.max_total_actions = o->max_iterations;
     if (!o->quiet) co.progress = [](const std::string& line) { std::cerr << "f2s compare: " << line << "\n"; };

@@ -35,8 +35,8 @@ Json SolverReport(const SolveResult& r, const CompareCase& c, unsigned seed) {
   return {{"format", "function2scene/report@1"}, {"scene", c.dir + "/scene.json"},
           {"constraints", c.dir + "/constraints.json"}, {"method", "solver"}, {"seed", seed},
           {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers}, {"time_s", r.time_s},
-          {"restarts", r.restarts_used}, {"search_trials", r.search_trials}, {"search_accepted", r.search_accepted},
-          {"timed_out", r.timed_out}};
+          {"starts", {{"run", r.starts_run}, {"chosen", r.start_chosen}}}, {"restarts", r.restarts_used},
+          {"search_trials", r.search_trials}, {"search_accepted", r.search_accepted}, {"timed_out", r.timed_out}};
 }
 
 double PassRate(int passed, int failed) { return passed + failed > 0 ? double(passed) / (passed + failed) : 1.0; }
@@ -306,7 +306,8 @@ std::string CompareMarkdown(const CompareResult& r) {
   const auto& o = r.options;
   s << "# f2s compare: numeric solver vs the paper's repair loop\n\n";
   s << r.cases.size() << " cases, " << r.seeds << " seed" << (r.seeds > 1 ? "s" : "") << ". Solver: time limit "
-    << Fmt(o.solve.time_limit_s, 0) << " s, " << o.solve.threads << " thread(s), seeds 1.." << r.seeds
+    << Fmt(o.solve.time_limit_s, 0) << " s, " << o.solve.threads << " thread(s), " << o.solve.starts
+    << (o.solve.starts == 1 ? " start" : " starts") << " per run, seeds 1.." << r.seeds
     << ". Repair loop: at most " << o.repair.max_actions_per_constraint << " actions per (constraint, mode), "
     << o.repair.max_total_actions << " in all, protecting "
     << (o.repair.protect == RepairProtect::kLowerTier ? "satisfied constraints of lower tier numbers" : "every satisfied earlier constraint")
@@ -419,6 +420,7 @@ Json CompareJson(const CompareResult& r) {
           {"seeds", r.seeds},
           {"options",
            {{"solver_time_limit_s", o.solve.time_limit_s}, {"solver_threads", o.solve.threads},
+            {"solver_starts", o.solve.starts},
             {"repair_max_actions_per_constraint", o.repair.max_actions_per_constraint},
             {"repair_max_total_actions", o.repair.max_total_actions},
             {"repair_protect", o.repair.protect == RepairProtect::kLowerTier ? "lower_tier" : "earlier"}}},

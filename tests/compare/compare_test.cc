@@ -272,6 +272,12 @@ TEST(CompareCommand, WritesEveryOutputAndRejectsBadCases) {
   for (const char* f : {"results.md", "results.csv", "results.json", "pass_rate.svg", "time.svg", "report.html",
                         "runs/office/solver-s1.scene.json", "runs/lounge/repair-s1.report.json"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  // The solver runs as f2s solve does: three starts unless --starts says otherwise.
+  Json results = Json::parse(ReadText(out + "/results.json"));
+  EXPECT_EQ(results["options"]["solver_starts"], 3);
+  Json solver_report = Json::parse(ReadText(out + "/runs/office/solver-s1.report.json"));
+  EXPECT_GE(solver_report["starts"]["run"].get<int>(), 1);
+  EXPECT_LE(solver_report["starts"]["run"].get<int>(), 3);
   std::string html = ReadText(out + "/report.html");
   EXPECT_NE(html.find("office"), std::string::npos);
   EXPECT_NE(html.find("repair"), std::string::npos);
