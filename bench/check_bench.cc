@@ -11,6 +11,10 @@
 //                               shares it between the path constraints of a mode)
 //   BM_EvaluateGenerated100     a generated 12 x 10 m room with 100 boxes on a jittered grid,
 //                               a door, path_clearance, no_overlap, inside_room, clearance_zone
+//   BM_ClearanceLattice_Generated100  the clearance solver's nearest-site query at every point
+//                               of a 5 cm lattice of that room (what pockets and navigability ask)
+//   BM_ShortestPath_Generated100      its shortest 0.5 m path, door to the far wall (the path
+//                               surrogate's question)
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -23,6 +27,7 @@
 #include "dsl/constraints_io.h"
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
+#include "geometry/clearance.h"
 #include "geometry/free_space.h"
 
 namespace f2s {
@@ -177,6 +182,39 @@ void BM_PathClearance_SpareRoomSolved_Cold(benchmark::State& s) { RunPath(s, Spa
 void BM_PathClearance_SpareRoomSolved_Warm(benchmark::State& s) { RunPath(s, SpareRoomSolved(), "E1-door-desk", "office", true); }
 void BM_PathClearance_Generated100_Cold(benchmark::State& s) { RunPath(s, Generated(), "E1-door-north", "default", false); }
 
+// The solver of the generated room's default mode, built once.
+const ClearanceSolver& GeneratedClearance() {
+  static const Inputs& in = Generated();
+  static const ModeLayout layout = BuildModeLayout(in.scene, *in.set.FindMode("default"));
+  static const CheckContext ctx(in.scene, in.room, in.set, *in.set.FindMode("default"), layout);
+  return ctx.Clearance();
+}
+
+void BM_ClearanceLattice_Generated100(benchmark::State& state) {
+  const ClearanceSolver& cs = GeneratedClearance();
+  double sum = 0;
+  int points = 0;
+  for (auto _ : state) {
+    sum = 0;
+    points = 0;
+    for (double x = -5.975; x < 6.0; x += 0.05)
+      for (double z = -4.975; z < 5.0; z += 0.05, ++points) sum += cs.Clearance(Vec2(x, z));
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points"] = points;
+  state.counters["mean_clearance_m"] = sum / points;
+}
+
+void BM_ShortestPath_Generated100(benchmark::State& state) {
+  const ClearanceSolver& cs = GeneratedClearance();
+  std::vector<Vec2> path;
+  for (auto _ : state) {
+    path = cs.ShortestPath(PathEnd::Point(Vec2(0.0, 4.6)), PathEnd::Point(Vec2(0.0, -4.0)), 0.5);
+    benchmark::DoNotOptimize(path.data());
+  }
+  state.counters["waypoints"] = double(path.size());
+}
+
 BENCHMARK(BM_EvaluateSpareRoom)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateSpareRoomSolved)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateSpareRoom_MemoWarm)->Unit(benchmark::kMillisecond);
@@ -186,6 +224,8 @@ BENCHMARK(BM_PathClearance_SpareRoomSolved_Cold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PathClearance_SpareRoomSolved_Warm)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PathClearance_Generated100_Cold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateGenerated100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClearanceLattice_Generated100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShortestPath_Generated100)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace f2s

@@ -1,5 +1,5 @@
 f2s_library(geometry
-  SOURCES distance.cc polygon.cc clearance.cc free_area_sweep.cc free_space.cc
+  SOURCES distance.cc polygon.cc box_grid.cc clearance.cc free_area_sweep.cc free_space.cc
   DEPS Eigen3::Eigen
   PRIVATE_DEPS CGAL::CGAL)
 if(F2S_SANITIZE OR F2S_FUZZ)

@@ -164,12 +164,15 @@ ClearanceSolver::ClearanceSolver(const Polygon& floor, std::vector<ClearanceObst
     s.id = -1;
     sites_.push_back(s);
   }
+  std::vector<std::pair<Vec2, Vec2>> boxes;
   for (auto& s : sites_) {
     Vec2 lo = s.poly[0], hi = s.poly[0];
     for (const auto& v : s.poly) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
     s.center = 0.5 * (lo + hi);
     s.radius = 0.5 * (hi - lo).norm();
+    boxes.push_back({lo, hi});
   }
+  grid_ = BoxGrid(boxes);
   size_t n = sites_.size();
   gaps_.assign(n, std::vector<Gap>(n));
   for (size_t i = 0; i < n; ++i)
@@ -190,18 +193,24 @@ double ClearanceSolver::Clearance(const Vec2& p, int* nearest) const {
     if (nearest) *nearest = -1;
     return 0.0;
   }
+  // The grid walks outward from p and stops once every site it has not
+  // visited lies beyond the nearest so far; the bounding circle skips more.
+  // Both bounds carry a margin, so no site at the nearest distance is
+  // skipped, and a tie goes to the lowest index, as in a scan in order.
   double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < sites_.size(); ++i) {
-    // The bounding circle bounds the distance from below: a site it puts
-    // beyond the nearest so far cannot be nearer (the margin keeps rounding
-    // from skipping a tie).
-    if ((p - sites_[i].center).norm() - sites_[i].radius > best + 1e-9) continue;
-    double d = SiteDistance(p, sites_[i]);
-    if (d < best) {
-      best = d;
-      if (nearest) *nearest = sites_[i].id;
-    }
-  }
+  int best_i = -1;
+  grid_.ForEachOutward(
+      p,
+      [&](int i) {
+        if ((p - sites_[i].center).norm() - sites_[i].radius > best + 1e-9) return;
+        double d = SiteDistance(p, sites_[i]);
+        if (d < best || (d == best && i < best_i)) {
+          best = d;
+          best_i = i;
+        }
+      },
+      [&](double bound) { return bound > best + 1e-9; });
+  if (nearest && best_i >= 0) *nearest = sites_[best_i].id;
   return best;
 }
 
@@ -506,11 +515,15 @@ ClearanceReport ClearanceSolver::Analyze(const PathEnd& s, const PathEnd& t, dou
 }
 
 bool ClearanceSolver::SegmentFree(const Vec2& a, const Vec2& b, double r) const {
-  for (const auto& s : sites_) {
-    if (PointSegmentDistance(s.center, a, b) > s.radius + r) continue;  // far from this site
-    if (SegmentSiteDistance(a, b, s.poly) < r - 1e-7) return false;
-  }
-  return floor_.Contains(0.5 * (a + b));
+  // Only sites whose box meets the segment's box grown by r can come within r.
+  bool blocked = false;
+  const Vec2 margin(r, r);
+  grid_.ForEachMeeting(a.cwiseMin(b) - margin, a.cwiseMax(b) + margin, [&](int i) {
+    const Site& s = sites_[i];
+    if (blocked || PointSegmentDistance(s.center, a, b) > s.radius + r) return;  // far from this site
+    if (SegmentSiteDistance(a, b, s.poly) < r - 1e-7) blocked = true;
+  });
+  return !blocked && floor_.Contains(0.5 * (a + b));
 }
 
 std::vector<Vec2> ClearanceSolver::ShortestPath(const PathEnd& s, const PathEnd& t, double width) const {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/box_grid.h"
 #include "geometry/polygon.h"
 
 namespace f2s {
@@ -98,6 +99,7 @@ class ClearanceSolver {
 
   Polygon floor_;
   std::vector<Site> sites_;
+  BoxGrid grid_;                        // the sites' bounding boxes
   std::vector<std::vector<Gap>> gaps_;  // upper triangle used
 };
 
