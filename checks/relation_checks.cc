@@ -1,6 +1,7 @@
 // S3: distances, facing, alignment and cluster coherence between items.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "checks/check_util.h"
 #include "checks/checks.h"
@@ -47,7 +48,9 @@ CheckResult CheckNear(const Constraint& c, const CheckContext& ctx) {
   CheckResult r = BeginResult(c, ctx);
   std::vector<std::string> an, bn;
   auto as = Shapes(c, "a", ctx, &an), bs = Shapes(c, "b", ctx, &bn);
-  double lo = c.Num("min_m"), hi = c.Num("max_m");
+  // Without max_m the spec's range has no upper end: at least min_m apart.
+  const bool bounded = c.HasNum("max_m");
+  double lo = c.Num("min_m"), hi = bounded ? c.Num("max_m") : std::numeric_limits<double>::infinity();
   double worst_margin = 1e9, worst = 0, excess = 0;
   for (size_t x = 0; x < as.size(); ++x) {
     double d = 1e9;
@@ -59,9 +62,13 @@ CheckResult CheckNear(const Constraint& c, const CheckContext& ctx) {
     excess += std::max(0.0, -m);
     if (m < worst_margin) { worst_margin = m; worst = d; }
   }
-  FinishWithin(&r, worst, lo, hi);
+  if (bounded) {
+    FinishWithin(&r, worst, lo, hi);
+  } else {
+    FinishAtLeast(&r, worst, lo);
+  }
   r.total_excess = excess;
-  r.detail = "edge distance " + Fmt(worst) + " m, wanted [" + Fmt(lo) + ", " + Fmt(hi) + "]";
+  r.detail = "edge distance " + Fmt(worst) + " m, wanted " + (bounded ? "[" + Fmt(lo) + ", " + Fmt(hi) + "]" : ">= " + Fmt(lo));
   return r;
 }
 

@@ -17,14 +17,14 @@ void RegisterCheck(CLI::App& app, int* exit_code) {
   auto json = std::make_shared<std::string>();
   auto failures = std::make_shared<bool>(false);
   auto no_implicit = std::make_shared<bool>(false);
-  cmd->add_option("scene", *scene, "scene file")->required();
-  cmd->add_option("constraints", *constraints, "constraint file")->required();
+  cmd->add_option("scene", *scene, "scene file, or a constraint file that names its scene")->required();
+  cmd->add_option("constraints", *constraints, "constraint file (may be left out when it names its scene: give it alone)");
   cmd->add_option("--mode", *mode, "check one mode only");
   cmd->add_option("--json", *json, "write the report as JSON (schema in docs/report.md)");
   cmd->add_flag("--failures", *failures, "list failing constraints only");
   cmd->add_flag("--no-implicit", *no_implicit, "do not add the T1 constraints a file leaves out");
   cmd->callback([=]() {
-    Inputs in = LoadInputs(*scene, *constraints, !*no_implicit);
+    Inputs in = LoadInputs(*scene, *constraints, !*no_implicit, /*require_constraints=*/true);
     if (!mode->empty() && !in.constraints->FindMode(*mode))
       throw InputError(*constraints, "/modes", "no mode \"" + *mode + "\"");
     EvaluateOptions opt;

@@ -30,8 +30,8 @@ void RegisterMetrics(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-widths", a->no_widths, "skip the widest access path per item");
   cmd->add_option("--json", a->json, "write the metrics as JSON");
   cmd->callback([a, exit_code]() {
-    if (!a->mode.empty() && a->constraints.empty()) throw InputError("", "", "--mode needs the constraint file");
     Inputs in = LoadInputs(a->scene, a->constraints, false);
+    if (!a->mode.empty() && !in.constraints) throw InputError("", "", "--mode needs the constraint file");
     LayoutMetricsOptions o;
     o.agent_width = a->agent_width;
     o.cell = a->cell;

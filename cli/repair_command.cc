@@ -50,8 +50,8 @@ void RegisterRepair(CLI::App& app, int* exit_code) {
     llm::LlmOverrides llm;
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("scene", o->scene, "scene file")->required();
-  cmd->add_option("constraints", o->constraints, "constraint file")->required();
+  cmd->add_option("scene", o->scene, "scene file, or a constraint file that names its scene")->required();
+  cmd->add_option("constraints", o->constraints, "constraint file (may be left out when it names its scene: give it alone)");
   cmd->add_option("-o,--output", o->out, "repaired scene file")->required();
   cmd->add_option("--policy", o->policy, "refinement actions: scripted (the appendix's IF FAIL moves) or llm")
       ->check(CLI::IsMember({"scripted", "llm"}));
@@ -73,7 +73,7 @@ void RegisterRepair(CLI::App& app, int* exit_code) {
   cmd->callback([=]() {
     if (o->policy != "llm" && (!o->replay.empty() || !o->record.empty()))
       throw InputError("", "", "--replay and --record go with --policy llm");
-    Inputs in = LoadInputs(o->scene, o->constraints);
+    Inputs in = LoadInputs(o->scene, o->constraints, true, /*require_constraints=*/true);
     RepairOptions ro;
     ro.max_total_actions = o->max_iterations;
     ro.max_actions_per_constraint = o->per_constraint;

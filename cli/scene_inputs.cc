@@ -1,20 +1,52 @@
 #include "cli/scene_inputs.h"
 
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "dsl/constraints_io.h"
 #include "dsl/implicit_constraints.h"
+#include "dsl/input_error.h"
 #include "dsl/scene_io.h"
 
 namespace f2s::cli {
 
-Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path, bool implicit) {
+namespace {
+
+// Only a quick look: a file that does not parse is left to the scene
+// loader, which reports where.
+bool IsConstraintFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return false;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return false;
+  if (j.contains("format") && j["format"].is_string())
+    return j["format"].get<std::string>().rfind("function2scene/constraints", 0) == 0;
+  return j.contains("constraints") && !j.contains("room_structure");
+}
+
+}  // namespace
+
+Inputs LoadInputs(std::string& scene_path, std::string& constraints_path, bool implicit, bool require_constraints) {
+  std::optional<ConstraintSet> constraints;
+  if (constraints_path.empty() && IsConstraintFile(scene_path)) {
+    constraints = LoadConstraints(scene_path);
+    if (!constraints->scene_path)
+      throw InputError(scene_path, "/scene",
+                       "this constraint file names no \"scene\": give the scene first (SCENE CONSTRAINTS), or add "
+                       "\"scene\": \"<path relative to this file>\"");
+    constraints_path = scene_path;
+    scene_path = *constraints->scene_path;
+  }
+  if (require_constraints && constraints_path.empty())
+    throw InputError(scene_path, "", "no constraint file: give one after the scene (SCENE CONSTRAINTS), or give "
+                                     "alone a constraint file that names its scene");
   Inputs in;
   in.scene_path = scene_path;
   in.scene = LoadScene(scene_path);
   in.room = BuildRoom(in.scene, scene_path);
   if (!constraints_path.empty()) {
-    in.constraints = LoadConstraints(constraints_path);
+    in.constraints = constraints ? std::move(constraints) : LoadConstraints(constraints_path);
     for (const auto& w : in.constraints->warnings) std::cerr << "f2s: warning: " << w << "\n";
     BindToScene(&*in.constraints, in.scene);
     if (implicit) AddImplicitConstraints(&*in.constraints);

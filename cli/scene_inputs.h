@@ -18,11 +18,17 @@ struct Inputs {
   std::optional<ConstraintSet> constraints;
 };
 
-// `constraints_path` may be empty. A scene path that ends in
-// "constraints.json"-style content is not guessed: the first positional
-// argument is always the scene.
+// The command line's two positionals, SCENE [CONSTRAINTS]. A lone first
+// argument that is a constraint file (its "format" is
+// function2scene/constraints@…, or it holds "constraints" and no
+// "room_structure") stands for both: the spec lets the file name its scene,
+// and `f2s check constraints.json` should not answer "missing
+// room_structure". Both paths are rewritten to what was loaded, so reports
+// name the real files. With `require_constraints`, no constraint file at
+// all is an error.
 // With `implicit`, T1 constraints the file leaves out are added
 // (dsl/implicit_constraints.h).
-Inputs LoadInputs(const std::string& scene_path, const std::string& constraints_path, bool implicit = true);
+Inputs LoadInputs(std::string& scene_path, std::string& constraints_path, bool implicit = true,
+                  bool require_constraints = false);
 
 }  // namespace f2s::cli

@@ -84,8 +84,8 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
     double search_radius = SolveOptions{}.search_radius_m;
   };
   auto o = std::make_shared<Opts>();
-  cmd->add_option("scene", o->scene, "scene file")->required();
-  cmd->add_option("constraints", o->constraints, "constraint file")->required();
+  cmd->add_option("scene", o->scene, "scene file, or a constraint file that names its scene")->required();
+  cmd->add_option("constraints", o->constraints, "constraint file (may be left out when it names its scene: give it alone)");
   cmd->add_option("-o,--output", o->out, "solved scene file")->required();
   cmd->add_option("--report", o->report, "before/after report (JSON)");
   cmd->add_option("--seed", o->seed, "random seed for restarts (same seed, same output)");
@@ -118,7 +118,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
                   "(nothing written, exit 130); default discard")
       ->check(CLI::IsMember({"save", "discard"}));
   cmd->callback([=]() {
-    Inputs in = LoadInputs(o->scene, o->constraints, !o->no_implicit);
+    Inputs in = LoadInputs(o->scene, o->constraints, !o->no_implicit, /*require_constraints=*/true);
     SolveOptions so;
     so.seed = o->seed;
     so.time_limit_s = o->time_limit;

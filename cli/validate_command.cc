@@ -107,7 +107,7 @@ void RegisterValidate(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand("validate", "Load a scene (and constraints) and print a summary or the errors");
   auto scene = std::make_shared<std::string>();
   auto constraints = std::make_shared<std::string>();
-  cmd->add_option("scene", *scene, "scene file (the layout DSL)")->required();
+  cmd->add_option("scene", *scene, "scene file (the layout DSL), or a constraint file that names its scene")->required();
   cmd->add_option("constraints", *constraints, "constraint file (function2scene/constraints@1)");
   cmd->callback([=]() {
     Inputs in = LoadInputs(*scene, *constraints, /*implicit=*/false);

@@ -119,7 +119,7 @@ const std::vector<KindSpec>& ConstraintKinds() {
        {Sel("targets", true), Enum("side", {"front", "back", "left", "right"}, "front"), NumReq("depth_m"), NumOpt("width_m"),
         Sel("allow", false, "none")},
        "a free box on one side of each target"},
-      {"near", K::kNumeric, {"S3"}, {Sel("a", true), Sel("b", true), Num("min_m", 0), NumReq("max_m")},
+      {"near", K::kNumeric, {"S3"}, {Sel("a", true), Sel("b", true), Num("min_m", 0), NumOpt("max_m")},  // no max_m: at least min_m
        "edge distance of a to b in [min_m, max_m]"},
       {"facing", K::kNumeric, {"S3", "S5"}, {Sel("a", true), Sel("b", true), Num("angle_deg", 30)},
        "a's front points at b"},

@@ -46,6 +46,7 @@
 //                        replacement and says not to resize in place
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "checks/check_util.h"
@@ -800,7 +801,7 @@ class ScriptedPolicy : public RepairPolicy {
     std::vector<std::string> an, bn;
     Shapes(ctx, c, "a", &as, &ai, &an);
     Shapes(ctx, c, "b", &bs, &bi, &bn);
-    double lo = c.Num("min_m"), hi = c.Num("max_m");
+    double lo = c.Num("min_m"), hi = c.HasNum("max_m") ? c.Num("max_m") : std::numeric_limits<double>::infinity();
     double target_far = std::max(lo, hi - std::min(0.05, 0.25 * (hi - lo)));
     double target_near = std::min(hi, lo + std::min(0.05, 0.25 * (hi - lo)));
     std::vector<Candidate> second;

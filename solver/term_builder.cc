@@ -406,7 +406,12 @@ struct Builder {
       double bd = 1e18;
       for (int b : bs)
         if (b != a && (Center(a) - Center(b)).norm() < bd) { bd = (Center(a) - Center(b)).norm(); best = b; }
-      if (best >= 0) WithinGap(a, best, con->Num("min_m"), con->Num("max_m"));
+      if (best < 0) continue;
+      if (con->HasNum("max_m")) {
+        WithinGap(a, best, con->Num("min_m"), con->Num("max_m"));
+      } else if (con->Num("min_m") > 0) {  // at least min_m apart
+        Add(GapRangeCost::Create(Shape(a), Shape(best), con->Num("min_m") + 0.01, 1e9), {Slot(a), Slot(best)});
+      }
     }
   }
   void Facing() {

@@ -44,6 +44,20 @@ TEST(Near, TooFarOrTooCloseFails) {
   EXPECT_THAT(close.offenders, ElementsAre("chair"));
 }
 
+TEST(Near, WithoutMaxMItIsAtLeastMinM) {
+  // The spec marks neither bound required: no max_m, no upper end.
+  CheckResult close = CheckOne(DeskAndChair(), K("near", "S3", {{"a", "chair"}, {"b", "desk"}, {"min_m", 0.3}}));
+  EXPECT_TRUE(close.fail());
+  EXPECT_NEAR(close.measured, 0.25, 1e-9);
+  EXPECT_EQ(close.relation, ">=");
+  EXPECT_NEAR(close.margin, -0.05, 1e-9);
+  EXPECT_THAT(close.offenders, ElementsAre("chair"));
+  CheckResult apart = CheckOne(DeskAndChair(), K("near", "S3", {{"a", "chair"}, {"b", "desk"}, {"min_m", 0.2}}));
+  EXPECT_TRUE(apart.pass());
+  EXPECT_NEAR(apart.margin, 0.05, 1e-9);
+  EXPECT_NE(apart.detail.find(">= 0.200"), std::string::npos) << apart.detail;
+}
+
 TEST(Near, PointAndDoorEnds) {
   // A point selector is a one-vertex shape: (0, 1) is 0.75 from the chair's south edge.
   CheckResult r = CheckOne(DeskAndChair(), K("near", "S3", {{"a", "chair"}, {"b", "point:[0, 1]"}, {"max_m", 1.0}}));

@@ -251,8 +251,8 @@ TEST(BadInputInline, KindSpecificRules) {
   Json facing = {{"id", "f"}, {"criterion", "S3"}, {"kind", "facing"}, {"a", "office_chair"}, {"b", "desk"},
                  {"angle_deg", 200}};
   ExpectError(Constraints({facing}), "/constraints/0/angle_deg", "expected an angle in [0, 180] degrees");
-  Json missing = {{"id", "m"}, {"criterion", "S3"}, {"kind", "near"}, {"a", "desk"}, {"b", "office_chair"}};
-  ExpectError(Constraints({missing}), "/constraints/0", "kind \"near\" requires \"max_m\"");
+  Json missing = {{"id", "m"}, {"criterion", "E4"}, {"kind", "viewing"}, {"screen", "desk"}, {"viewer", "office_chair"}};
+  ExpectError(Constraints({missing}), "/constraints/0", "kind \"viewing\" requires \"max_m\"");
   Json neg = {{"id", "m"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "desk"}, {"depth_m", -0.5}};
   ExpectError(Constraints({neg}), "/constraints/0/depth_m", "expected a non-negative number, got -0.5");
   Json side = {{"id", "s"}, {"criterion", "E2"}, {"kind", "clearance_zone"}, {"targets", "desk"}, {"depth_m", 0.5},

@@ -135,6 +135,36 @@ TEST(Hostile, ZeroWidthDoorIsRejected) {
   ExpectCleanError(RunF2s({"validate", dir / "scene.json"}, dir), dir / "scene.json", "/room_structure/0/holes/0/dimensions/0");
 }
 
+// The spec lets a constraint file name its scene, so the file alone stands
+// for both; without a "scene" it gets an error that says so, not the scene
+// loader's "missing room_structure".
+TEST(Hostile, AConstraintFileAloneStandsForBoth) {
+  TempDir dir;
+  Json scene = RectRoom(4, 3);
+  scene["furniture"].push_back(Box("desk", 0.9, 1.2, 1.2, 0.75, 0.6));
+  WriteJson(dir / "scene.json", scene);
+  Json cons = BasicConstraints();
+  cons["scene"] = "scene.json";  // relative to the constraint file
+  WriteJson(dir / "constraints.json", cons);
+  RunResult v = RunF2s({"validate", dir / "constraints.json"}, dir);
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find("scene " + std::string(dir / "scene.json")), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("constraints " + std::string(dir / "constraints.json")), std::string::npos) << v.out;
+  RunResult c = RunF2s({"check", dir / "constraints.json"}, dir);
+  EXPECT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;  // 1: the draft's desk is in the door's swing
+  EXPECT_NE(c.out.find("summary:"), std::string::npos) << c.out;
+  RunResult s = RunF2s({"solve", dir / "constraints.json", "-o", dir / "out.json", "--time-limit", "5", "-q"}, dir);
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_TRUE(fs::exists(dir / "out.json"));
+  // A scene alone where a command needs constraints.
+  ExpectCleanError(RunF2s({"check", dir / "scene.json"}, dir), dir / "scene.json", "no constraint file");
+  // A constraint file that names no scene.
+  WriteJson(dir / "unnamed.json", BasicConstraints());
+  ExpectCleanError(RunF2s({"validate", dir / "unnamed.json"}, dir), dir / "unnamed.json", "names no \"scene\"");
+  ExpectCleanError(RunF2s({"solve", dir / "unnamed.json", "-o", dir / "out2.json"}, dir), dir / "unnamed.json", "/scene");
+  EXPECT_FALSE(fs::exists(dir / "out2.json"));
+}
+
 // A door a millimetre wide is valid: its swing and approach are degenerate
 // but must not divide by zero.
 TEST(Hostile, HairlineDoorSolves) {
