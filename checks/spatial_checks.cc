@@ -257,7 +257,10 @@ CheckResult CheckWallMountSolid(const Constraint& c, const CheckContext& ctx) {
   double worst = 0;
   for (int i : TargetItems(c, "targets", ctx, "wall")) {
     const Item& it = ctx.scene.furniture[i];
-    if (it.placement.kind != PlacementKind::kWall || it.category == "curtain") continue;
+    if (it.placement.kind != PlacementKind::kWall) continue;
+    // The exemption is a curtain's over its window (the paper: rails "span
+    // the opening" by design); over a door it is in the way like any item.
+    const bool curtain = it.category == "curtain";
     const ItemGeom& g = ctx.layout.items[i];
     Vec2 back = g.box.pose.ToWorld(0.0, -g.box.half_d);
     double dist;
@@ -273,7 +276,7 @@ CheckResult CheckWallMountSolid(const Constraint& c, const CheckContext& ctx) {
     }
     double v = std::max(0.0, std::max(u1 - 0.5 * w.length, -0.5 * w.length - u0));  // past the wall's ends
     for (const auto& o : ctx.room.openings) {
-      if (o.wall != wi) continue;
+      if (o.wall != wi || (curtain && o.kind == OpeningKind::kWindow)) continue;
       double du = std::min(u1, o.u + 0.5 * o.width) - std::max(u0, o.u - 0.5 * o.width);
       double dv = std::min(g.top, o.top) - std::max(g.bottom, o.bottom);
       if (du > 0 && dv > 0) v = std::max(v, std::min(du, dv));

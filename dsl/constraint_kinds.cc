@@ -94,7 +94,7 @@ const std::vector<KindSpec>& ConstraintKinds() {
       {"against_wall", K::kNumeric, {"S2"}, {Sel("targets", true), Num("gap_m", 0.05), Num("angle_deg", 5), Str("wall")},
        "back within gap_m of a wall, angle within angle_deg"},
       {"wall_mount_solid", K::kNumeric, {"S2"}, {Sel("targets", false, "wall"), Enum("exempt", {"curtain"}, "curtain")},
-       "wall items span no opening (curtains exempt)"},
+       "wall items span no opening (curtains exempt over windows)"},
       {"door_swing_clear", K::kNumeric, {"S2", "E2"}, {Sel("doors", false, "every door"), Num("margin_m", 0)},
        "each in-swinging door's sector free"},
       {"door_approach_clear", K::kNumeric, {"S2", "E1"}, {Sel("doors", false, "every door"), Num("depth_m", 0.6), NumOpt("width_m")},

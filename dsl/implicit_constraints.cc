@@ -14,6 +14,9 @@ int AddImplicitConstraints(ConstraintSet* set) {
       {"inside_room", "S1", "every footprint lies inside the floor (implicit: the file states no inside_room)"},
       {"no_overlap", "S1", "no two footprints overlap (implicit: the file states no no_overlap)"},
       {"door_swing_clear", "S2", "every hinged door's swing is clear (implicit: the file states no door_swing_clear)"},
+      {"supported", "S2",
+       "every item rests on its support: floor items on the floor, wall items flush to a wall, on: items on their "
+       "parent (implicit: the file states no supported)"},
   };
   int added = 0;
   for (const auto& n : needs) {

@@ -210,9 +210,10 @@ struct Builder {
   void WallMountSolid() {
     for (int i : TargetItems(*con, "targets", *ctx, "wall")) {
       const Item& it = scene.furniture[i];
-      if (it.placement.kind != PlacementKind::kWall || it.category == "curtain" || poses->RootOf(i) != i) continue;
+      if (it.placement.kind != PlacementKind::kWall || poses->RootOf(i) != i) continue;
       const ItemGeom& g = layout->items[i];
       for (const auto& o : room.openings) {
+        if (it.category == "curtain" && o.kind == OpeningKind::kWindow) continue;  // as the check: over its window only
         if (std::min(g.top, o.top) - std::max(g.bottom, o.bottom) <= 0) continue;
         const WallInfo& w = room.walls[o.wall];
         Vec2 c = room.OpeningCenter(o) + 0.25 * w.normal;

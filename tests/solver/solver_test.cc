@@ -13,12 +13,14 @@
 #include "checks/evaluate.h"
 #include "checks/layout.h"
 #include "dsl/constraints_io.h"
+#include "dsl/implicit_constraints.h"
 #include "dsl/room.h"
 #include "dsl/scene_io.h"
 #include "geometry/distance.h"
 #include "geometry/sat.h"
 #include "solver/constructive_start.h"
 #include "solver/group_moves.h"
+#include "solver/held_curtains.h"
 #include "solver/hygiene.h"
 #include "solver/layout_solver.h"
 #include "solver/lexicographic.h"
@@ -805,6 +807,61 @@ TEST(Solver, TheLastPolishKeepsWhatTheHygieneStageWon) {
     if (h.id == "hygiene-no-tuck") {
       EXPECT_TRUE(h.pass()) << h.detail;
     }
+}
+
+// A glass wall of three windows, each with its curtain, and a bathroom door
+// on the east wall (bench/data/outside_rooms_6/04): the search sent one
+// curtain to another wall and one over the door. Curtains at their windows
+// are held there (solver/held_curtains.h), and the solved scene does not
+// call them fixed.
+TEST(Solver, CurtainsStayAtTheirWindows) {
+  const std::string dir = Source("bench/data/outside_rooms_6/04_window_wall_studio/");
+  Scene scene = LoadScene(dir + "scene.json");
+  RoomModel room = BuildRoom(scene, "scene");
+  ConstraintSet set = LoadConstraints(dir + "constraints.json");
+  BindToScene(&set, scene);
+  const std::vector<int> held = CurtainsAtWindows(scene, room);
+  ASSERT_EQ(held.size(), 3u);
+  SolveOptions opt;
+  opt.time_limit_s = 5;
+  opt.starts = 1;
+  SolveResult r = SolveLayout(scene, room, set, opt);
+  for (int i : held) {
+    const Item& before = scene.furniture[size_t(i)];
+    const Item& after = r.scene.furniture[size_t(i)];
+    EXPECT_EQ(after.location, before.location) << before.name;
+    EXPECT_EQ(after.facing, before.facing) << before.name;
+    EXPECT_FALSE(after.fixed) << before.name;
+  }
+  // A curtain off its window, or one the file fixes, is not held.
+  Scene moved = scene;
+  moved.furniture[size_t(held[0])].location.z() -= 1.0;
+  moved.furniture[size_t(held[1])].fixed = true;
+  EXPECT_EQ(CurtainsAtWindows(moved, room), std::vector<int>{held[2]});
+}
+
+// With no supported constraint in the file, the implicit one puts a wall
+// cabinet back on its wall (outside_rooms_6 F2: one floated 0.44 m off).
+TEST(Solver, AWallItemGoesBackToAWallWithoutASupportedRule) {
+  Json cons = BasicConstraints();
+  Case c = MakeCase(3.0, 2.5, {{"sink", 0.0, -0.95, 0.6, 0.5, 180}}, cons);
+  // The north wall's inner face is z = -1.25: the cabinet's back is 0.4 m off it.
+  Json cabinet = {{"name", "cabinet"}, {"placement", "wall"}, {"location", {0.9, 1.5, -0.675}},
+                  {"dimensions", {1.0, 0.6, 0.35}}, {"facing", 180}};
+  Json sj = SceneToJson(c.scene);
+  sj["furniture"].push_back(cabinet);
+  Scene scene = SceneFromJson(sj, "scene");
+  ConstraintSet set = ParseConstraints(Json{{"format", "function2scene/constraints@1"}, {"constraints", cons}}, "c.json");
+  BindToScene(&set, scene);
+  AddImplicitConstraints(&set);
+  ASSERT_TRUE(std::any_of(set.constraints.begin(), set.constraints.end(),
+                          [](const Constraint& k) { return k.id == "implicit-supported"; }));
+  ASSERT_TRUE(ResultOf(Evaluate(scene, c.room, set), "implicit-supported").fail());
+  SolveOptions opt;
+  opt.time_limit_s = 5;
+  SolveResult r = SolveLayout(scene, c.room, set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(ResultOf(r.after, "implicit-supported").pass()) << ResultOf(r.after, "implicit-supported").detail;
 }
 
 // solver/constructive_start: a layout built afresh for the third start.
