@@ -42,7 +42,9 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
   // A file with modes: the goals above hold on the base geometry, and every
   // floor item's use side is reachable in each of the file's modes whose
   // geometry differs from it too (a deployed bed cut off half a kid's room
-  // by night). Ranked with the circulation goals, as reach is on the base.
+  // by night), ranked with the circulation goals as reach is on the base;
+  // so is every spot of floor, ranked as on the base (a deployed sofa bed
+  // sealed off a quarter of a study by night, outside_rooms_6 F5).
   std::vector<std::string> mode_ids;  // the modes whose geometry is not the base's
   for (const auto& m : file.modes)
     if (!m.states.empty() || !m.moves.empty()) mode_ids.push_back(m.id);
@@ -59,6 +61,15 @@ ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& fil
     per_mode.rule = "every floor item's use side reachable from the entry at 0.52 m in every mode with states or moves";
     per_mode.modes = mode_ids;
     goals.constraints.insert(reach + 1, per_mode);
+    auto nav = std::find_if(goals.constraints.begin(), goals.constraints.end(),
+                            [](const Constraint& c) { return c.id == "hygiene-navigable"; });
+    if (nav != goals.constraints.end()) {
+      Constraint nav_modes = *nav;
+      nav_modes.id = "hygiene-navigable-modes";
+      nav_modes.rule = "every spot where a 0.5 m disc fits reachable from the entry in every mode with states or moves";
+      nav_modes.modes = mode_ids;
+      goals.constraints.insert(nav + 1, nav_modes);
+    }
   }
   return goals;
 }

@@ -1,6 +1,5 @@
 #include "solver/layout_solver.h"
 
-#include "solver/held_curtains.h"
 
 #include <ceres/ceres.h>
 
@@ -17,7 +16,6 @@
 #include "costs/relation_costs.h"
 #include "dsl/scene_io.h"
 #include "solver/constructive_start.h"
-#include "solver/held_curtains.h"
 #include "solver/hygiene.h"
 #include "solver/lexicographic.h"
 #include "solver/move_util.h"
@@ -848,14 +846,8 @@ constexpr double kLaterStartShare = 0.5;
 // The start (0-based) that solves a layout built afresh.
 constexpr int kBuiltStart = 2;
 
-SolveResult SolveLayout(const Scene& given, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
+SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
   const Clock::time_point start = Clock::now();
-  // Curtains at their windows are held there (solver/held_curtains.h); the
-  // solved scene keeps the file's own `fixed` flags.
-  const std::vector<int> held = CurtainsAtWindows(given, room);
-  Scene holding = given;
-  for (int i : held) holding.furniture[size_t(i)].fixed = true;
-  const Scene& input = holding;
   SolveResult best = SolveOneStart(input, input, room, set, opt, start);
   const double first_s = best.time_s;
   int starts = 1, trials = best.search_trials, accepted = best.search_accepted, restarts = best.restarts_used;
@@ -900,7 +892,6 @@ SolveResult SolveLayout(const Scene& given, const RoomModel& room, const Constra
   best.search_accepted = accepted;
   best.restarts_used = restarts;
   best.timed_out = timed_out;
-  for (int i : held) best.scene.furniture[size_t(i)].fixed = given.furniture[size_t(i)].fixed;
   best.time_s = Seconds(start);
   return best;
 }

@@ -296,6 +296,18 @@ TEST(WallMountSolid, ShelfAcrossTheWindowFails) {
   EXPECT_TRUE(CheckOne(SceneJson(WindowRoom(), Json::array({rail})), C("wall_mount_solid", "S2")).pass());
 }
 
+TEST(WallMountSolid, ACurtainAcrossADoorFails) {
+  // The exemption is a curtain's over its window: hung across a door (the
+  // same 1.0 m opening as a door, head 2.1) it is in the way like a shelf
+  // (outside_rooms_6 F3: a curtain ended over the bathroom door).
+  Json door_room = Room4(Json::array({OpeningEntry("door_n", "door", 0, -2.05, 1.0, 0.0, 2.1, 180)}));
+  Json rail = With(Shelf(0.8), "category", "curtain");
+  CheckResult r = CheckOne(SceneJson(door_room, Json::array({rail})), C("wall_mount_solid", "S2"));
+  EXPECT_TRUE(r.fail());
+  EXPECT_NEAR(r.measured, 0.2, 1e-9);
+  EXPECT_THAT(r.offenders, ElementsAre("shelf"));
+}
+
 // ----------------------------------------------------------------- size_ratio
 
 TEST(SizeRatio, BedShareOfTheFloor) {

@@ -20,7 +20,6 @@
 #include "geometry/sat.h"
 #include "solver/constructive_start.h"
 #include "solver/group_moves.h"
-#include "solver/held_curtains.h"
 #include "solver/hygiene.h"
 #include "solver/layout_solver.h"
 #include "solver/lexicographic.h"
@@ -386,6 +385,41 @@ TEST(Solver, ItemsStayReachableInEveryMode) {
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
   EXPECT_TRUE(night_reach(r.scene).pass()) << night_reach(r.scene).detail;
+}
+
+// By night the table's own pose closes a pocket behind it, between the
+// west wall and the wardrobe (0.2 and 0.18 m gaps): the navigability goal
+// holds in each mode with moves too (outside_rooms_6 F5), and the night
+// pose is moved so the floor behind it opens or closes.
+TEST(Solver, NoPocketIsLeftInAModeOfItsOwn) {
+  Case c = MakeCase(4.0, 3.5, {{"wardrobe", 0.0, -1.45, 1.0, 0.6, 180}, {"table", 1.0, 0.5, 1.2, 0.6, 180}},
+                    BasicConstraints(), 1.2);
+  const Json modes = Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", Json::array({"table"})}}});
+  c.set = ParseConstraints({{"format", "function2scene/constraints@1"}, {"modes", modes}, {"constraints", BasicConstraints()}},
+                           "test.constraints.json");
+  BindToScene(&c.set, c.scene);
+  Item& table = c.scene.furniture[1];
+  table.poses["night"].location = Eigen::Vector3d(-1.2, 0.4, -0.7);
+  table.poses["night"].facing = 180;
+  ConstraintSet probe = c.set;
+  probe.constraints = ParseConstraints({{"format", "function2scene/constraints@1"}, {"modes", modes},
+                                        {"constraints", Json::array({{{"id", "nav"}, {"criterion", "E1"},
+                                                                      {"kind", "navigable"}, {"min_width_m", 0.5},
+                                                                      {"modes", {"night"}}}})}},
+                                       "probe.json")
+                           .constraints;
+  auto night_nav = [&](const Scene& s) { return ResultOf(Evaluate(s, c.room, probe), "nav"); };
+  bool goal = false;
+  for (const auto& g : HygieneConstraints(c.room, c.set).constraints)
+    goal = goal || (g.id == "hygiene-navigable-modes" && g.InMode("night") && !g.InMode(kHygieneBaseMode));
+  EXPECT_TRUE(goal);
+  ASSERT_TRUE(night_nav(c.scene).fail()) << night_nav(c.scene).detail;
+  ASSERT_TRUE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
+  SolveOptions opt;
+  opt.time_limit_s = 20;
+  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
+  EXPECT_TRUE(r.after.t1_all_pass());
+  EXPECT_TRUE(night_nav(r.scene).pass()) << night_nav(r.scene).detail;
 }
 
 // A cluster moved as one keeps every member where it was relative to the
@@ -807,37 +841,6 @@ TEST(Solver, TheLastPolishKeepsWhatTheHygieneStageWon) {
     if (h.id == "hygiene-no-tuck") {
       EXPECT_TRUE(h.pass()) << h.detail;
     }
-}
-
-// A glass wall of three windows, each with its curtain, and a bathroom door
-// on the east wall (bench/data/outside_rooms_6/04): the search sent one
-// curtain to another wall and one over the door. Curtains at their windows
-// are held there (solver/held_curtains.h), and the solved scene does not
-// call them fixed.
-TEST(Solver, CurtainsStayAtTheirWindows) {
-  const std::string dir = Source("bench/data/outside_rooms_6/04_window_wall_studio/");
-  Scene scene = LoadScene(dir + "scene.json");
-  RoomModel room = BuildRoom(scene, "scene");
-  ConstraintSet set = LoadConstraints(dir + "constraints.json");
-  BindToScene(&set, scene);
-  const std::vector<int> held = CurtainsAtWindows(scene, room);
-  ASSERT_EQ(held.size(), 3u);
-  SolveOptions opt;
-  opt.time_limit_s = 5;
-  opt.starts = 1;
-  SolveResult r = SolveLayout(scene, room, set, opt);
-  for (int i : held) {
-    const Item& before = scene.furniture[size_t(i)];
-    const Item& after = r.scene.furniture[size_t(i)];
-    EXPECT_EQ(after.location, before.location) << before.name;
-    EXPECT_EQ(after.facing, before.facing) << before.name;
-    EXPECT_FALSE(after.fixed) << before.name;
-  }
-  // A curtain off its window, or one the file fixes, is not held.
-  Scene moved = scene;
-  moved.furniture[size_t(held[0])].location.z() -= 1.0;
-  moved.furniture[size_t(held[1])].fixed = true;
-  EXPECT_EQ(CurtainsAtWindows(moved, room), std::vector<int>{held[2]});
 }
 
 // With no supported constraint in the file, the implicit one puts a wall
