@@ -351,40 +351,56 @@ TEST(Solver, TheBasePoseOfAnItemEveryModeMovesStaysInside) {
   EXPECT_LE(base_outside(r.scene), 0.01);
 }
 
-// No constraint of the file asks for reachability, yet by night the table's
-// own pose stands across the wardrobe's doors: the hygiene goals hold in
-// each of the file's modes too, and the night pose is moved off them.
-TEST(Solver, ItemsStayReachableInEveryMode) {
+Json NightModes() { return Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", Json::array({"table"})}}}); }
+
+// A wardrobe on the north wall and a table whose night pose is its own
+// (modes day and night, night moves the table), the night pose at
+// (x, z) facing south.
+Case NightTableCase(double x, double z) {
   Case c = MakeCase(4.0, 3.5, {{"wardrobe", 0.0, -1.45, 1.0, 0.6, 180}, {"table", 1.0, 0.5, 1.2, 0.6, 180}},
                     BasicConstraints(), 1.2);
-  c.set = ParseConstraints({{"format", "function2scene/constraints@1"},
-                            {"modes", Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", Json::array({"table"})}}})},
+  c.set = ParseConstraints({{"format", "function2scene/constraints@1"}, {"modes", NightModes()},
                             {"constraints", BasicConstraints()}},
                            "test.constraints.json");
   BindToScene(&c.set, c.scene);
   Item& table = c.scene.furniture[1];
-  table.poses["night"].location = Eigen::Vector3d(0.0, 0.4, -0.8);  // 5 cm off the wardrobe's front
+  table.poses["night"].location = Eigen::Vector3d(x, 0.4, z);
   table.poses["night"].facing = 180;
-  ConstraintSet probe = c.set;  // the question asked on its own, not through the goals
-  probe.constraints = ParseConstraints({{"format", "function2scene/constraints@1"},
-                                        {"modes", Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", {"table"}}}})},
-                                        {"constraints", Json::array({{{"id", "reach"}, {"criterion", "E1"},
-                                                                      {"kind", "reachable"}, {"min_width_m", 0.52},
+  return c;
+}
+
+// One question asked by night on its own, not through the goals.
+CheckResult AskByNight(const Case& c, const Scene& s, const std::string& kind, double width) {
+  ConstraintSet probe = c.set;
+  probe.constraints = ParseConstraints({{"format", "function2scene/constraints@1"}, {"modes", NightModes()},
+                                        {"constraints", Json::array({{{"id", "probe"}, {"criterion", "E1"},
+                                                                      {"kind", kind}, {"min_width_m", width},
                                                                       {"modes", {"night"}}}})}},
                                        "probe.json")
-                           .constraints;
-  auto night_reach = [&](const Scene& s) { return ResultOf(Evaluate(s, c.room, probe), "reach"); };
-  bool per_mode_goal = false;
+                          .constraints;
+  return ResultOf(Evaluate(s, c.room, probe), "probe");
+}
+
+// The hygiene goal `id` is asked by night and not on the base geometry.
+bool NightGoal(const Case& c, const std::string& id) {
   for (const auto& g : HygieneConstraints(c.room, c.set).constraints)
-    per_mode_goal = per_mode_goal || (g.id == "hygiene-reach-0.52-modes" && g.InMode("night") && !g.InMode(kHygieneBaseMode));
-  EXPECT_TRUE(per_mode_goal);
-  ASSERT_TRUE(night_reach(c.scene).fail());
+    if (g.id == id && g.InMode("night") && !g.InMode(kHygieneBaseMode)) return true;
+  return false;
+}
+
+// No constraint of the file asks for reachability, yet by night the table's
+// own pose stands across the wardrobe's doors: the hygiene goals hold in
+// each of the file's modes too, and the night pose is moved off them.
+TEST(Solver, ItemsStayReachableInEveryMode) {
+  Case c = NightTableCase(0.0, -0.8);  // 5 cm off the wardrobe's front
+  EXPECT_TRUE(NightGoal(c, "hygiene-reach-0.52-modes"));
+  ASSERT_TRUE(AskByNight(c, c.scene, "reachable", 0.52).fail());
   ASSERT_TRUE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
   SolveOptions opt;
   opt.time_limit_s = 20;
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(night_reach(r.scene).pass()) << night_reach(r.scene).detail;
+  EXPECT_TRUE(AskByNight(c, r.scene, "reachable", 0.52).pass()) << AskByNight(c, r.scene, "reachable", 0.52).detail;
 }
 
 // By night the table's own pose closes a pocket behind it, between the
@@ -392,34 +408,15 @@ TEST(Solver, ItemsStayReachableInEveryMode) {
 // holds in each mode with moves too (outside_rooms_6 F5), and the night
 // pose is moved so the floor behind it opens or closes.
 TEST(Solver, NoPocketIsLeftInAModeOfItsOwn) {
-  Case c = MakeCase(4.0, 3.5, {{"wardrobe", 0.0, -1.45, 1.0, 0.6, 180}, {"table", 1.0, 0.5, 1.2, 0.6, 180}},
-                    BasicConstraints(), 1.2);
-  const Json modes = Json::array({{{"id", "day"}}, {{"id", "night"}, {"moves", Json::array({"table"})}}});
-  c.set = ParseConstraints({{"format", "function2scene/constraints@1"}, {"modes", modes}, {"constraints", BasicConstraints()}},
-                           "test.constraints.json");
-  BindToScene(&c.set, c.scene);
-  Item& table = c.scene.furniture[1];
-  table.poses["night"].location = Eigen::Vector3d(-1.2, 0.4, -0.7);
-  table.poses["night"].facing = 180;
-  ConstraintSet probe = c.set;
-  probe.constraints = ParseConstraints({{"format", "function2scene/constraints@1"}, {"modes", modes},
-                                        {"constraints", Json::array({{{"id", "nav"}, {"criterion", "E1"},
-                                                                      {"kind", "navigable"}, {"min_width_m", 0.5},
-                                                                      {"modes", {"night"}}}})}},
-                                       "probe.json")
-                           .constraints;
-  auto night_nav = [&](const Scene& s) { return ResultOf(Evaluate(s, c.room, probe), "nav"); };
-  bool goal = false;
-  for (const auto& g : HygieneConstraints(c.room, c.set).constraints)
-    goal = goal || (g.id == "hygiene-navigable-modes" && g.InMode("night") && !g.InMode(kHygieneBaseMode));
-  EXPECT_TRUE(goal);
-  ASSERT_TRUE(night_nav(c.scene).fail()) << night_nav(c.scene).detail;
+  Case c = NightTableCase(-1.2, -0.7);
+  EXPECT_TRUE(NightGoal(c, "hygiene-navigable-modes"));
+  ASSERT_TRUE(AskByNight(c, c.scene, "navigable", 0.5).fail()) << AskByNight(c, c.scene, "navigable", 0.5).detail;
   ASSERT_TRUE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
   SolveOptions opt;
   opt.time_limit_s = 20;
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(night_nav(r.scene).pass()) << night_nav(r.scene).detail;
+  EXPECT_TRUE(AskByNight(c, r.scene, "navigable", 0.5).pass()) << AskByNight(c, r.scene, "navigable", 0.5).detail;
 }
 
 // A cluster moved as one keeps every member where it was relative to the
