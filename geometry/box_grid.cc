@@ -11,6 +11,17 @@ BoxGrid::BoxGrid(const std::vector<std::pair<Vec2, Vec2>>& boxes) {
   }
   origin_ = lo;
   const Vec2 size = (hi - lo).cwiseMax(Vec2(1e-6, 1e-6));
+  if (!std::isfinite(size.x()) || !std::isfinite(size.y())) {
+    // Coordinates no cell size divides: one cell holding every box, which
+    // every query visits (the full scan).
+    single_ = true;
+    nx_ = nz_ = 1;
+    ranges_.assign(boxes.size(), Range{0, 0, 0, 0});
+    offsets_ = {0, int(boxes.size())};
+    entries_.resize(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i) entries_[i] = int(i);
+    return;
+  }
   cell_ = std::max(0.3, std::sqrt(size.x() * size.y() / (2.0 * double(boxes.size()))));
   // A few items far apart in a huge floor: keep the grid small.
   while ((size.x() / cell_ + 1) * (size.y() / cell_ + 1) > 65536) cell_ *= 2;

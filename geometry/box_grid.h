@@ -84,12 +84,18 @@ class BoxGrid {
   struct Range {
     int a0, a1, b0, b1;  // the box's cells, inclusive
   };
-  int Column(double x) const { return std::clamp(int(std::floor((x - origin_.x()) / cell_)), 0, nx_ - 1); }
-  int Row(double z) const { return std::clamp(int(std::floor((z - origin_.y()) / cell_)), 0, nz_ - 1); }
+  // Clamped before the cast: a point far outside the grid is in its edge cell.
+  int Column(double x) const { return single_ ? 0 : Index((x - origin_.x()) / cell_, nx_); }
+  int Row(double z) const { return single_ ? 0 : Index((z - origin_.y()) / cell_, nz_); }
+  static int Index(double t, int n) {
+    if (!(t > 0)) return 0;  // also NaN
+    return t >= n - 1 ? n - 1 : int(std::floor(t));
+  }
   int Cell(int a, int b) const { return a * nz_ + b; }
 
   Vec2 origin_ = Vec2::Zero();
   double cell_ = 1.0;
+  bool single_ = false;  // non-finite extent: one cell
   int nx_ = 0, nz_ = 0;
   std::vector<Range> ranges_;
   std::vector<int> offsets_, entries_;  // cell c lists entries_[offsets_[c] .. offsets_[c + 1])

@@ -75,6 +75,16 @@ TEST(BoxGrid, AnOutwardWalkBoundsWhatItHasNotVisited) {
   }
 }
 
+TEST(BoxGrid, AnExtentNoCellDividesIsOneCell) {
+  // hi - lo overflows to infinity: every query visits every box, once.
+  BoxGrid grid({{Vec2(-1e308, 0), Vec2(1e308, 1)}, {Vec2(0, 0), Vec2(1, 1)}});
+  int met = 0, walked = 0;
+  grid.ForEachMeeting(Vec2(5, 5), Vec2(6, 6), [&](int) { ++met; });
+  grid.ForEachOutward(Vec2(0.5, 0.5), [&](int) { ++walked; }, [](double) { return false; });
+  EXPECT_EQ(met, 2);
+  EXPECT_EQ(walked, 2);
+}
+
 TEST(ClearanceSolver, TheNearestSiteIsTheOneAScanInOrderFinds) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> x(0.0, 12.0), z(0.0, 8.0), half(0.1, 1.0), yaw(0.0, 360.0);
