@@ -50,7 +50,7 @@ CheckResult CheckNear(const Constraint& c, const CheckContext& ctx) {
   auto as = Shapes(c, "a", ctx, &an), bs = Shapes(c, "b", ctx, &bn);
   // Without max_m the spec's range has no upper end: at least min_m apart.
   const bool bounded = c.HasNum("max_m");
-  double lo = c.Num("min_m"), hi = bounded ? c.Num("max_m") : std::numeric_limits<double>::infinity();
+  double lo = c.Num("min_m"), hi = c.NumOr("max_m", std::numeric_limits<double>::infinity());
   double worst_margin = 1e9, worst = 0, excess = 0;
   for (size_t x = 0; x < as.size(); ++x) {
     double d = 1e9;

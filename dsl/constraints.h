@@ -77,6 +77,7 @@ struct Constraint {
 
   double Num(const std::string& key) const;    // asserts presence
   bool HasNum(const std::string& key) const { return numbers.count(key) > 0; }
+  double NumOr(const std::string& key, double absent) const { return HasNum(key) ? Num(key) : absent; }
   const std::vector<Selector>& Sel(const std::string& key) const;
   bool HasSel(const std::string& key) const { return selectors.count(key) > 0; }
   std::string Str(const std::string& key, const std::string& def = "") const;

@@ -1,8 +1,9 @@
 #pragma once
 // A uniform grid over axis-aligned boxes, for the clearance solver's two
 // scans: the site nearest a point and the sites near a segment. A room of
-// 100 items has about 110 sites, and scanning every one per query was a
-// fifth of such a room's solve (docs/benchmarks.md "A spatial grid").
+// 100 items has about 110 sites, and scanning every one per query was about
+// a third of such a room's solve (docs/benchmarks.md "A spatial grid for
+// the clearance solver").
 //
 // Each box is listed in every cell its closed extent overlaps, and each
 // query visits a box once: from the first cell (lowest column, then row) of
@@ -76,9 +77,6 @@ class BoxGrid {
       if (done(bound) || (a0 <= 0 && b0 <= 0 && a1 >= nx_ - 1 && b1 >= nz_ - 1)) return;
     }
   }
-
-  int columns() const { return nx_; }
-  int rows() const { return nz_; }
 
  private:
   struct Range {

@@ -1,6 +1,5 @@
 #include "solver/layout_solver.h"
 
-
 #include <ceres/ceres.h>
 
 #include <chrono>

@@ -801,7 +801,7 @@ class ScriptedPolicy : public RepairPolicy {
     std::vector<std::string> an, bn;
     Shapes(ctx, c, "a", &as, &ai, &an);
     Shapes(ctx, c, "b", &bs, &bi, &bn);
-    double lo = c.Num("min_m"), hi = c.HasNum("max_m") ? c.Num("max_m") : std::numeric_limits<double>::infinity();
+    double lo = c.Num("min_m"), hi = c.NumOr("max_m", std::numeric_limits<double>::infinity());
     double target_far = std::max(lo, hi - std::min(0.05, 0.25 * (hi - lo)));
     double target_near = std::min(hi, lo + std::min(0.05, 0.25 * (hi - lo)));
     std::vector<Candidate> second;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "checks/check_util.h"
@@ -407,12 +408,8 @@ struct Builder {
       double bd = 1e18;
       for (int b : bs)
         if (b != a && (Center(a) - Center(b)).norm() < bd) { bd = (Center(a) - Center(b)).norm(); best = b; }
-      if (best < 0) continue;
-      if (con->HasNum("max_m")) {
-        WithinGap(a, best, con->Num("min_m"), con->Num("max_m"));
-      } else if (con->Num("min_m") > 0) {  // at least min_m apart
-        Add(GapRangeCost::Create(Shape(a), Shape(best), con->Num("min_m") + 0.01, 1e9), {Slot(a), Slot(best)});
-      }
+      // Without max_m, at least min_m apart.
+      if (best >= 0) WithinGap(a, best, con->Num("min_m"), con->NumOr("max_m", std::numeric_limits<double>::infinity()));
     }
   }
   void Facing() {
@@ -441,10 +438,12 @@ struct Builder {
   }
   // Edge distance of a and b in [lo, hi]. The separating-axis gap is a lower
   // bound of the true gap (right for `lo`); for `hi` the bound is the centre
-  // distance less both inscribed radii, an upper bound of the true gap.
+  // distance less both inscribed radii, an upper bound of the true gap. An
+  // infinite `hi` has no term.
   void WithinGap(int a, int b, double lo, double hi) {
     BoxShape sa = Shape(a), sb = Shape(b);
     if (lo > 0) Add(GapRangeCost::Create(sa, sb, lo + 0.01, 1e9), {Slot(a), Slot(b)});
+    if (!std::isfinite(hi)) return;
     double ri = std::min(sa.hw, sa.hd) + std::min(sb.hw, sb.hd);
     Add(CenterRangeCost::Create(sa, sb, 0.0, std::max(0.0, hi - 0.01) + ri), {Slot(a), Slot(b)});
   }

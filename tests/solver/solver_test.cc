@@ -388,19 +388,26 @@ bool NightGoal(const Case& c, const std::string& id) {
   return false;
 }
 
-// No constraint of the file asks for reachability, yet by night the table's
-// own pose stands across the wardrobe's doors: the hygiene goals hold in
-// each of the file's modes too, and the night pose is moved off them.
-TEST(Solver, ItemsStayReachableInEveryMode) {
-  Case c = NightTableCase(0.0, -0.8);  // 5 cm off the wardrobe's front
-  EXPECT_TRUE(NightGoal(c, "hygiene-reach-0.52-modes"));
-  ASSERT_TRUE(AskByNight(c, c.scene, "reachable", 0.52).fail());
+// The night table at (x, z) fails `kind` at `width` by night; the hygiene
+// goal `goal` holds by night, and the solve mends it.
+void ExpectTheNightMended(double x, double z, const std::string& goal, const std::string& kind, double width) {
+  Case c = NightTableCase(x, z);
+  EXPECT_TRUE(NightGoal(c, goal));
+  ASSERT_TRUE(AskByNight(c, c.scene, kind, width).fail()) << AskByNight(c, c.scene, kind, width).detail;
   ASSERT_TRUE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
   SolveOptions opt;
   opt.time_limit_s = 20;
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(AskByNight(c, r.scene, "reachable", 0.52).pass()) << AskByNight(c, r.scene, "reachable", 0.52).detail;
+  EXPECT_TRUE(AskByNight(c, r.scene, kind, width).pass()) << AskByNight(c, r.scene, kind, width).detail;
+}
+
+// No constraint of the file asks for reachability, yet by night the table's
+// own pose stands across the wardrobe's doors (5 cm off their front): the
+// hygiene goals hold in each of the file's modes too, and the night pose is
+// moved off them.
+TEST(Solver, ItemsStayReachableInEveryMode) {
+  ExpectTheNightMended(0.0, -0.8, "hygiene-reach-0.52-modes", "reachable", 0.52);
 }
 
 // By night the table's own pose closes a pocket behind it, between the
@@ -408,15 +415,7 @@ TEST(Solver, ItemsStayReachableInEveryMode) {
 // holds in each mode with moves too (outside_rooms_6 F5), and the night
 // pose is moved so the floor behind it opens or closes.
 TEST(Solver, NoPocketIsLeftInAModeOfItsOwn) {
-  Case c = NightTableCase(-1.2, -0.7);
-  EXPECT_TRUE(NightGoal(c, "hygiene-navigable-modes"));
-  ASSERT_TRUE(AskByNight(c, c.scene, "navigable", 0.5).fail()) << AskByNight(c, c.scene, "navigable", 0.5).detail;
-  ASSERT_TRUE(Evaluate(c.scene, c.room, c.set).t1_all_pass());
-  SolveOptions opt;
-  opt.time_limit_s = 20;
-  SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
-  EXPECT_TRUE(r.after.t1_all_pass());
-  EXPECT_TRUE(AskByNight(c, r.scene, "navigable", 0.5).pass()) << AskByNight(c, r.scene, "navigable", 0.5).detail;
+  ExpectTheNightMended(-1.2, -0.7, "hygiene-navigable-modes", "navigable", 0.5);
 }
 
 // A cluster moved as one keeps every member where it was relative to the
