@@ -160,6 +160,7 @@ void RegisterSolve(CLI::App& app, int* exit_code) {
       std::cerr << "solved in " << Fmt(r.time_s, 3) << " s (" << r.starts_run << (r.starts_run == 1 ? " start" : " starts")
                 << ", the kept one seed " << o->seed + unsigned(r.start_chosen) << "; " << r.restarts_used << " restarts)"
                 << (interrupted ? ", interrupted: best layout so far saved" : r.timed_out ? ", time limit reached" : "") << "\n";
+      for (const auto& e : r.floor_area_excess) std::cerr << "f2s solve: T1 is out of reach, not missed: " << Describe(e) << "\n";
     }
     *exit_code = r.after.t1_all_pass() ? kExitOk : kExitUnmet;
   });

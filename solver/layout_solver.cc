@@ -847,6 +847,9 @@ constexpr int kBuiltStart = 2;
 
 SolveResult SolveLayout(const Scene& input, const RoomModel& room, const ConstraintSet& set, const SolveOptions& opt) {
   const Clock::time_point start = Clock::now();
+  const std::vector<FloorAreaExcess> excess = FloorAreaExcesses(input, room, set);
+  if (opt.verbose)
+    for (const auto& e : excess) std::cerr << "f2s solve: no layout can meet T1 here: " << Describe(e) << "\n";
   SolveResult best = SolveOneStart(input, input, room, set, opt, start);
   const double first_s = best.time_s;
   int starts = 1, trials = best.search_trials, accepted = best.search_accepted, restarts = best.restarts_used;
@@ -892,6 +895,7 @@ SolveResult SolveLayout(const Scene& input, const RoomModel& room, const Constra
   best.restarts_used = restarts;
   best.timed_out = timed_out;
   best.time_s = Seconds(start);
+  best.floor_area_excess = excess;
   return best;
 }
 

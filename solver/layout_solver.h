@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "checks/evaluate.h"
+#include "checks/floor_area_bound.h"
 #include "dsl/constraints.h"
 #include "dsl/room.h"
 #include "dsl/scene.h"
@@ -79,6 +80,9 @@ struct SolveResult {
   int hygiene_accepted = 0;
   bool timed_out = false;
   int starts_run = 1, start_chosen = 0;  // SolveOptions::starts; the kept one's index (its seed: seed + index)
+  // Modes whose floor items cannot all fit (checks/floor_area_bound.h): T1
+  // is then out of reach for any layout, not only for this search.
+  std::vector<FloorAreaExcess> floor_area_excess;
 };
 
 // The starts `f2s solve` and `f2s design` run by default (`--starts`).

@@ -3,12 +3,14 @@
 // A pass and a fail for each, with the measured value worked out by hand.
 #include <cmath>
 
+#include "checks/floor_area_bound.h"
 #include "tests/checks/check_support.h"
 
 namespace f2s {
 namespace {
 
 using namespace f2s_test;
+using ::testing::HasSubstr;
 
 Json C(const std::string& kind, const std::string& criterion, Json params = Json::object()) {
   params["kind"] = kind;
@@ -350,6 +352,44 @@ TEST(VisualBalance, LShapeUsesThePolygonCentroid) {
   CheckResult r = CheckOne(scene, C("visual_balance", "S5"));
   EXPECT_TRUE(r.pass());
   EXPECT_NEAR(r.measured, (1.0 / 6.0) / 2.0, 1e-9);
+}
+
+
+// ---------------------------------------------------------- the floor's area
+
+TEST(FloorAreaBound, TwentySquareMetresOfCratesDoNotFitSixteen) {
+  // The 4 x 4 room (16 m2): four 2 x 2 crates fit exactly; a fifth does not,
+  // wherever the crates stand (here on top of one another).
+  auto constraints = Doc(Json::array({C("inside_room", "S1", {{"id", "in"}}), C("no_overlap", "S1", {{"id", "apart"}})}));
+  Json four = Json::array(), five;
+  for (int k = 0; k < 4; ++k) four.push_back(Floor("crate_" + std::to_string(k), 0, 0, 2, 2));
+  five = four;
+  five.push_back(Floor("crate_4", 0, 0, 2, 2));
+  Case fits = Load(SceneJson(Room4(), four), constraints);
+  EXPECT_THAT(FloorAreaExcesses(fits.scene, fits.room, fits.set), IsEmpty());
+  Case over = Load(SceneJson(Room4(), five), constraints);
+  auto e = FloorAreaExcesses(over.scene, over.room, over.set);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].no_overlap, "apart");
+  EXPECT_EQ(e[0].inside_room, "in");
+  EXPECT_EQ(e[0].items, 5);
+  EXPECT_NEAR(e[0].footprints_m2, 20.0, 1e-9);
+  EXPECT_NEAR(e[0].floor_m2, 16.0, 1e-9);
+  EXPECT_THAT(Describe(e[0]), HasSubstr("20.00 m2 of footprint; the floor has 16.00 m2"));
+}
+
+TEST(FloorAreaBound, WhatMayOverlapOrStandsOnOthersIsNotCounted) {
+  // Five crates again, but one may tuck into another, a rug and an on: item
+  // add nothing, and without inside_room nothing keeps them on the floor.
+  Json items = Json::array();
+  for (int k = 0; k < 5; ++k) items.push_back(Floor("crate_" + std::to_string(k), 0, 0, 2, 2));
+  items.push_back(With(Floor("rug", 0, 0, 3, 3, 0.01), "category", "rug"));
+  items.push_back(Placed("on:crate_0", "lamp", 0, 0.9, 0, 0.3, 0.2, 0.3));
+  Json tucked = C("no_overlap", "S1", {{"id", "apart"}, {"allow", Json::array({Json::array({"crate_3", "crate_4"})})}});
+  Case tuck = Load(SceneJson(Room4(), items), Doc(Json::array({C("inside_room", "S1", {{"id", "in"}}), tucked})));
+  EXPECT_THAT(FloorAreaExcesses(tuck.scene, tuck.room, tuck.set), IsEmpty());
+  Case loose = Load(SceneJson(Room4(), items), Doc(Json::array({C("no_overlap", "S1", {{"id", "apart"}})})));
+  EXPECT_THAT(FloorAreaExcesses(loose.scene, loose.room, loose.set), IsEmpty());
 }
 
 }  // namespace
