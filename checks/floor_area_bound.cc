@@ -1,6 +1,5 @@
 #include "checks/floor_area_bound.h"
 
-#include <algorithm>
 #include <set>
 
 #include "checks/check_context.h"

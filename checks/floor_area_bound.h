@@ -26,7 +26,8 @@ struct FloorAreaExcess {
 // Empty when no pair is over (which proves nothing: shapes can still jam).
 std::vector<FloorAreaExcess> FloorAreaExcesses(const Scene& scene, const RoomModel& room, const ConstraintSet& set);
 
-// "mode m: the 14 floor items no_overlap X and inside_room Y hold need 13.66 m2 of footprint; the floor has 8.96 m2".
+// "mode M: the 14 floor items X keeps apart and Y keeps in need 13.66 m2 of
+// footprint; the floor has 8.96 m2, so the two cannot both pass".
 std::string Describe(const FloorAreaExcess& e);
 
 }  // namespace f2s

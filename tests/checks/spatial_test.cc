@@ -354,7 +354,6 @@ TEST(VisualBalance, LShapeUsesThePolygonCentroid) {
   EXPECT_NEAR(r.measured, (1.0 / 6.0) / 2.0, 1e-9);
 }
 
-
 // ---------------------------------------------------------- the floor's area
 
 TEST(FloorAreaBound, TwentySquareMetresOfCratesDoNotFitSixteen) {
