@@ -50,4 +50,9 @@ std::string Describe(const FloorAreaExcess& e) {
          Fmt(e.floor_m2, 2) + " m2, so the two cannot both pass";
 }
 
+Json ToJson(const FloorAreaExcess& e) {
+  return {{"mode", e.mode},         {"no_overlap", e.no_overlap}, {"inside_room", e.inside_room}, {"items", e.items},
+          {"footprints_m2", e.footprints_m2}, {"floor_m2", e.floor_m2}, {"detail", Describe(e)}};
+}
+
 }  // namespace f2s

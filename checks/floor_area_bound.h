@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsl/constraints.h"
+#include "dsl/json_view.h"
 #include "dsl/room.h"
 #include "dsl/scene.h"
 
@@ -29,5 +30,8 @@ std::vector<FloorAreaExcess> FloorAreaExcesses(const Scene& scene, const RoomMod
 // "mode M: the 14 floor items X keeps apart and Y keeps in need 13.66 m2 of
 // footprint; the floor has 8.96 m2, so the two cannot both pass".
 std::string Describe(const FloorAreaExcess& e);
+// The reports' entry: {"mode", "no_overlap", "inside_room", "items",
+// "footprints_m2", "floor_m2", "detail"} (docs/report.md).
+Json ToJson(const FloorAreaExcess& e);
 
 }  // namespace f2s

@@ -1,6 +1,6 @@
 add_executable(f2s main.cc scene_inputs.cc report_table.cc validate_command.cc check_command.cc
                parse_command.cc solve_command.cc room_command.cc)
-target_link_libraries(f2s PRIVATE f2s_dsl f2s_checks f2s_solver CLI11::CLI11)
+target_link_libraries(f2s PRIVATE f2s_dsl f2s_checks f2s_solver CLI11::CLI11 glog::glog)
 target_link_libraries(f2s PRIVATE f2s_llm)
 # render (issue 8): f2s render, and --html on f2s solve
 target_sources(f2s PRIVATE render_command.cc)

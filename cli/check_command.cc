@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "checks/evaluate.h"
+#include "checks/floor_area_bound.h"
 #include "cli/commands.h"
 #include "cli/report_table.h"
 #include "cli/scene_inputs.h"
@@ -32,9 +33,16 @@ void RegisterCheck(CLI::App& app, int* exit_code) {
     Evaluation e = Evaluate(in.scene, in.room, *in.constraints, opt);
     PrintEvaluation(e, std::cout, *failures);
     PrintTierSummary(e, std::cout);
+    // An over-furnished file fails T1 in every layout, not only in this one.
+    Json excess = Json::array();
+    for (const auto& x : FloorAreaExcesses(in.scene, in.room, *in.constraints)) {
+      if (!mode->empty() && x.mode != *mode) continue;
+      std::cerr << "f2s check: no layout can meet T1 here: " << Describe(x) << "\n";
+      excess.push_back(ToJson(x));
+    }
     if (!json->empty()) {
       Json report = {{"format", "function2scene/report@1"}, {"scene", *scene}, {"constraints", *constraints},
-                     {"evaluation", ToJson(e)}};
+                     {"evaluation", ToJson(e)}, {"floor_area_excess", excess}};
       WriteFileAtomically(*json, report.dump(1) + "\n");
     }
     *exit_code = e.t1_all_pass() ? kExitOk : kExitUnmet;

@@ -1,6 +1,9 @@
 // f2s: the function2scene command line. Dispatches to one function per
 // subcommand; only here are input errors caught, printed as one line, and
 // turned into exit code 2.
+#include <glog/logging.h>
+
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -8,6 +11,11 @@
 
 int main(int argc, char** argv) {
   using namespace f2s::cli;
+  // Ceres reports through glog: an LM step it rejects (a Cholesky that met
+  // a singular matrix, which LM answers with more damping) is a WARNING on
+  // stderr, even under --quiet. Only its errors are shown, unless
+  // F2S_DEBUG_CERES asks for everything.
+  if (!std::getenv("F2S_DEBUG_CERES")) FLAGS_minloglevel = google::GLOG_ERROR;
   CLI::App app{"f2s: furniture layout from functional constraints (Function2Scene, numeric engine)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "f2s 0.1.0");

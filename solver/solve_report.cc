@@ -23,9 +23,7 @@ Json SolveReportJson(const SolveResult& r, const std::string& scene, const std::
                      {"cost_after", t.cost_after}, {"time_s", t.time_s}, {"compile_s", t.build_s},
                      {"checks_s", t.check_s}, {"accepted", t.accepted}});
   Json excess = Json::array();
-  for (const auto& e : r.floor_area_excess)
-    excess.push_back({{"mode", e.mode}, {"no_overlap", e.no_overlap}, {"inside_room", e.inside_room}, {"items", e.items},
-                      {"footprints_m2", e.footprints_m2}, {"floor_m2", e.floor_m2}, {"detail", Describe(e)}});
+  for (const auto& e : r.floor_area_excess) excess.push_back(ToJson(e));
   return {{"format", "function2scene/report@1"}, {"scene", scene}, {"constraints", constraints},
           {"method", "solver"}, {"before", ToJson(r.before)}, {"after", ToJson(r.after)}, {"tiers", tiers},
           {"time_s", r.time_s}, {"restarts", r.restarts_used}, {"search_trials", r.search_trials},

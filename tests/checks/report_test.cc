@@ -134,7 +134,7 @@ TEST_F(ReportTest, SpareRoomReportHasTheDocumentedSchema) {
   EXPECT_EQ(report["constraints"], kSpareConstraints);
   std::set<std::string> top;
   for (auto it = report.begin(); it != report.end(); ++it) top.insert(it.key());
-  EXPECT_EQ(top, (std::set<std::string>{"format", "scene", "constraints", "evaluation"}));
+  EXPECT_EQ(top, (std::set<std::string>{"format", "scene", "constraints", "evaluation", "floor_area_excess"}));
   const Json& e = report["evaluation"];
   std::set<std::string> ekeys;
   for (auto it = e.begin(); it != e.end(); ++it) ekeys.insert(it.key());
@@ -268,6 +268,23 @@ TEST_F(ReportTest, ExitOneWhenAT1ConstraintFails) {
   ASSERT_EQ(F2s("check " + s + " " + c + " --failures"), 1);
   EXPECT_NE(out_.find("S1-overlap"), std::string::npos);
   EXPECT_EQ(out_.find("pass "), std::string::npos) << out_;
+}
+
+TEST_F(ReportTest, OverFurnishedRoomIsNamedUnsolvable) {
+  // 13.66 m2 of floor footprints on an 8.96 m2 floor: no layout meets T1,
+  // and the check says so on stderr and in the report's floor_area_excess.
+  const std::string d = "bench/data/outside_rooms_7/07_overfurnished/";
+  ASSERT_EQ(F2s("check " + d + "scene.json " + d + "constraints.json --json '" + Path("r.json") + "'"), 1) << err_;
+  EXPECT_NE(err_.find("no layout can meet T1 here: mode default: the 14 floor items"), std::string::npos) << err_;
+  const Json x = ReadJsonFile(Path("r.json"))["floor_area_excess"];
+  ASSERT_EQ(x.size(), 1u);
+  EXPECT_EQ(x[0]["mode"], "default");
+  EXPECT_EQ(x[0]["items"].get<int>(), 14);
+  EXPECT_GT(x[0]["footprints_m2"].get<double>(), x[0]["floor_m2"].get<double>());
+  // A room whose floor suffices: nothing said, an empty list.
+  ASSERT_EQ(F2s("check " + kSpareScene + " " + kSpareConstraints + " --json '" + Path("s.json") + "'"), 1);
+  EXPECT_EQ(err_.find("no layout can meet T1"), std::string::npos) << err_;
+  EXPECT_TRUE(ReadJsonFile(Path("s.json"))["floor_area_excess"].empty());
 }
 
 TEST_F(ReportTest, ExitTwoForBadInput) {
