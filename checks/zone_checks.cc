@@ -1,6 +1,7 @@
 // A1, A3, A4: free activity zones, zone separation, workflow length.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -36,6 +37,23 @@ const std::vector<std::pair<double, Vec2>>& SortedLattice(int n, double step) {
   return cache.emplace(n, std::move(cand)).first->second;
 }
 
+// A lower bound on the distance between two convex polygons: their gap
+// along the edge normals of `axes_of` (the separating-axis gap, <= 0 when
+// they overlap along one of them).
+double ProjectedGap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, const std::vector<Vec2>& axes_of) {
+  double gap = -std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < axes_of.size(); ++k) {
+    Vec2 e = axes_of[(k + 1) % axes_of.size()] - axes_of[k];
+    if (e.norm() < 1e-12) continue;
+    Vec2 u(-e.y() / e.norm(), e.x() / e.norm());
+    double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
+    for (const auto& p : a) a0 = std::min(a0, p.dot(u)), a1 = std::max(a1, p.dot(u));
+    for (const auto& p : b) b0 = std::min(b0, p.dot(u)), b1 = std::max(b1, p.dot(u));
+    gap = std::max(gap, std::max(b0 - a1, a0 - b1));
+  }
+  return gap;
+}
+
 bool FindWitness(const Box& anchor, double angle, double hw, double hd, double max_distance,
                  const std::vector<ConvexPolygon>& obstacles, const Polygon& floor, Vec2* center) {
   std::vector<Vec2> anchor_poly = BoxPolygon(anchor);
@@ -61,11 +79,15 @@ bool FindWitness(const Box& anchor, double angle, double hw, double hd, double m
     Box rect{Pose2<double>{c.x(), c.y(), -angle}, hw, hd};
     if (BoxBoxPenetration(rect, anchor) > 0) continue;
     auto poly = BoxPolygon(rect);
+    // Too far from the anchor by a gap along an axis of either box (a lower
+    // bound on their distance): the exact distance is the dearest test, and last.
+    if (ProjectedGap(poly, anchor_poly, poly) > max_distance || ProjectedGap(poly, anchor_poly, anchor_poly) > max_distance)
+      continue;
     bool ok = true;
     for (size_t k = 0; k < obstacles.size() && ok; ++k)
       if ((circles[k].first - c).norm() < circles[k].second + rect_r && ConvexPenetration<double>(poly, obstacles[k]) > 0)
         ok = false;
-    if (!ok || BoxOutsideDepth(rect, floor) > 0 || ConvexConvexDistance(poly, anchor_poly) > max_distance) continue;
+    if (!ok || BoxOutsideBy(rect, floor, 0.0) || ConvexConvexDistance(poly, anchor_poly) > max_distance) continue;
     *center = c;
     return true;
   }
@@ -88,7 +110,7 @@ FreeRectangle BestZoneRectangle(const Zone& z, double w, double d, double max_di
     const auto& k = hit->second;
     Box rect{Pose2<double>{k.center.x(), k.center.y(), -k.angle}, k.hw, k.hd};
     auto poly = BoxPolygon(rect);
-    bool ok = BoxOutsideDepth(rect, ctx.room.floor) <= 0 && ConvexConvexDistance(poly, BoxPolygon(ab)) <= max_distance;
+    bool ok = !BoxOutsideBy(rect, ctx.room.floor, 0.0) && ConvexConvexDistance(poly, BoxPolygon(ab)) <= max_distance;
     for (size_t o = 0; ok && o < obstacles.size(); ++o) ok = ConvexPenetration<double>(poly, obstacles[o]) <= 0;
     if (ok) {
       best.found = true;

@@ -86,9 +86,10 @@ const std::vector<KindSpec>& ConstraintKinds() {
   static const std::vector<KindSpec> k = {
       {"inside_room", K::kNumeric, {"S1"}, {Sel("targets", false, "all"), Num("margin_m", 0)},
        "footprints inside the floor polygon"},
-      {"no_overlap", K::kNumeric, {"S1"}, {Sel("targets", false, "all"), Pairs("allow"), Num("margin_m", 0), Num("tuck_depth_ratio", 1)},
-       "footprints pairwise disjoint (rugs and on: items exempt); an allowed pair's tuck at most tuck_depth_ratio deep, "
-       "clear of what stands on the partner"},
+      {"no_overlap", K::kNumeric, {"S1"},
+       {Sel("targets", false, "all"), Pairs("allow"), Num("margin_m", 0), Num("tuck_depth_ratio", 1), Flag("on_items", false)},
+       "footprints pairwise disjoint (rugs and on: items exempt; with on_items, on: items counted in 3-D against all "
+       "but their own support stack); an allowed pair's tuck at most tuck_depth_ratio deep, clear of what stands on the partner"},
       {"supported", K::kNumeric, {"S2"}, {Sel("targets", false, "all"), Num("tolerance_m", 0.02)},
        "floor items on the floor, wall items flush to a wall, on:X items within X's top"},
       {"against_wall", K::kNumeric, {"S2"}, {Sel("targets", true), Num("gap_m", 0.05), Num("angle_deg", 5), Str("wall")},

@@ -578,24 +578,33 @@ std::vector<Vec2> ClearanceSolver::ShortestPath(const PathEnd& s, const PathEnd&
     for (const auto& p : nodes)
       if (Clearance(p) >= r - 1e-9) { all.push_back(p); kind.push_back(0); }
     size_t n = all.size();
-    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
     std::vector<int> prev(n, -1);
     std::vector<bool> closed(n, false);
-    auto h = [&](size_t i) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& g : goals) best = std::min(best, (all[i] - g).norm());
-      return best;
-    };
-    using QE = std::pair<double, size_t>;
-    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> open;
+    // The heuristic (straight to the nearest goal), once per node.
+    std::vector<double> h(n, std::numeric_limits<double>::infinity());
     for (size_t i = 0; i < n; ++i)
-      if (kind[i] == 1) { dist[i] = 0; open.push({h(i), i}); }
+      for (const auto& g : goals) h[i] = std::min(h[i], (all[i] - g).norm());
+    // A* with lazy edge checks: an edge u-v enters the queue unchecked and
+    // is tested for clearance only when it comes first, as the edge that
+    // would settle v. The segment tests were most of a crowded room's path
+    // planning, and most of them were for edges a shorter route made moot.
+    struct Entry {
+      double f, g;
+      int u, v;  // u = -1: v is a start
+      bool operator>(const Entry& o) const { return f > o.f; }
+    };
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    for (size_t i = 0; i < n; ++i)
+      if (kind[i] == 1) open.push({h[i], 0.0, -1, int(i)});
     int reached = -1;
     while (!open.empty()) {
-      auto [f, u] = open.top();
+      const Entry e = open.top();
       open.pop();
-      if (closed[u]) continue;
+      if (closed[e.v]) continue;
+      if (e.u >= 0 && !SegmentFree(all[e.u], all[e.v], r)) continue;
+      const size_t u = size_t(e.v);
       closed[u] = true;
+      prev[u] = e.u;
       if (kind[u] == 2) { reached = int(u); break; }
       for (size_t v = 0; v < n; ++v) {
         if (closed[v] || kind[v] == 1) continue;
@@ -604,12 +613,7 @@ std::vector<Vec2> ClearanceSolver::ShortestPath(const PathEnd& s, const PathEnd&
         // only steers the surrogate; the exact verdict never uses it.
         double len = (all[u] - all[v]).norm();
         if (kind[v] != 2 && kind[u] != 1 && len > kNeighbourReach) continue;
-        double nd = dist[u] + len;
-        if (nd >= dist[v]) continue;
-        if (!SegmentFree(all[u], all[v], r)) continue;
-        dist[v] = nd;
-        prev[v] = int(u);
-        open.push({nd + h(v), v});
+        open.push({e.g + len + h[v], e.g + len, int(u), int(v)});
       }
     }
     if (reached >= 0) {

@@ -150,20 +150,19 @@ Vec2 EdgeOutwardNormal(const Polygon& p, size_t i) {
   return Vec2(e.y(), -e.x());  // CCW: interior on the left, outward on the right
 }
 
-double BoxOutsideDepth(const Box& box, const Polygon& floor) {
-  double depth = 0;
-  for (const auto& c : box.Corners()) {
-    double sd = floor.SignedDistance(c);
-    depth = std::max(depth, sd);
-  }
+namespace {
+
+// The parts of BoxOutsideDepth in turn; visit(depth) returns true to stop.
+template <class Visit>
+void ForEachOutsideDepth(const Box& box, const Polygon& floor, Visit visit) {
+  const auto corners = box.Corners();
+  for (const auto& c : corners)
+    if (visit(floor.SignedDistance(c))) return;
   // A reflex corner of the room poking into the box (an L's notch).
-  for (size_t i : floor.ReflexVertices()) {
-    double sd = PointBoxSignedDistance<double>(floor.vertices()[i], box);
-    depth = std::max(depth, -sd);
-  }
+  for (size_t i : floor.ReflexVertices())
+    if (visit(-PointBoxSignedDistance<double>(floor.vertices()[i], box))) return;
   // An edge crossing the box with both ends outside it (a thin notch cut
   // through): the depth along the edge is concave, so ternary search is exact.
-  auto corners = box.Corners();
   std::vector<Vec2> poly(corners.begin(), corners.end());
   for (size_t i = 0; i < floor.size(); ++i) {
     Vec2 a = floor.EdgeStart(i), b = floor.EdgeEnd(i);
@@ -174,9 +173,25 @@ double BoxOutsideDepth(const Box& box, const Polygon& floor) {
       double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
       if (f(m1) < f(m2)) lo = m1; else hi = m2;
     }
-    depth = std::max(depth, f(0.5 * (lo + hi)));
+    if (visit(f(0.5 * (lo + hi)))) return;
   }
+}
+
+}  // namespace
+
+double BoxOutsideDepth(const Box& box, const Polygon& floor) {
+  double depth = 0;
+  ForEachOutsideDepth(box, floor, [&](double d) {
+    depth = std::max(depth, d);
+    return false;
+  });
   return depth;
+}
+
+bool BoxOutsideBy(const Box& box, const Polygon& floor, double tolerance) {
+  bool out = false;
+  ForEachOutsideDepth(box, floor, [&](double d) { return out = d > tolerance; });
+  return out;
 }
 
 }  // namespace f2s

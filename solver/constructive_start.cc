@@ -245,7 +245,7 @@ Scene ConstructiveLayout(const Scene& input, const RoomModel& room, const Constr
       }
       for (const auto& a : access[i]) {
         Box zone = side_box(box, a);
-        bool blocked = BoxOutsideDepth(zone, room.floor) > 0.02;
+        bool blocked = BoxOutsideBy(zone, room.floor, 0.02);
         auto zpoly = BoxPolygon(zone);
         for (int j = 0; j < n && !blocked; ++j)
           blocked = j != i && blocks(j, placed) && std::find(a.allowed.begin(), a.allowed.end(), j) == a.allowed.end() &&

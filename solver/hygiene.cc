@@ -9,14 +9,14 @@ namespace f2s {
 
 ConstraintSet HygieneConstraints(const RoomModel& room, const ConstraintSet& file) {
   Json constraints = Json::parse(R"([
-      {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap",
-       "rule": "no two footprints overlap beyond the tucks the file allows"},
+      {"id": "hygiene-no-overlap", "criterion": "S1", "tier": 1, "kind": "no_overlap", "on_items": true,
+       "rule": "no two items overlap beyond the tucks the file allows, on: items included"},
       {"id": "hygiene-inside", "criterion": "S1", "tier": 1, "kind": "inside_room",
        "rule": "every footprint inside the floor, also where an item moves in every mode and no mode checks its base pose"},
       {"id": "hygiene-reach-0.52", "criterion": "E1", "tier": 2, "kind": "reachable", "min_width_m": 0.52,
        "rule": "every floor item's use side reachable from the entry at 0.52 m"},
-      {"id": "hygiene-no-tuck", "criterion": "S1", "tier": 3, "kind": "no_overlap",
-       "rule": "no two footprints overlap, tucked chairs included"},
+      {"id": "hygiene-no-tuck", "criterion": "S1", "tier": 3, "kind": "no_overlap", "on_items": true,
+       "rule": "no two items overlap, tucked chairs and on: items included"},
       {"id": "hygiene-navigable", "criterion": "E1", "tier": 4, "kind": "navigable", "min_width_m": 0.5,
        "rule": "every spot where a 0.5 m disc fits reachable from the entry: no pockets"},
       {"id": "hygiene-entry", "criterion": "E1", "tier": 5, "kind": "door_approach_clear", "depth_m": 1.2,

@@ -1,7 +1,9 @@
 #pragma once
 // solver/hygiene: what no constraint file has to ask for but every layout
 // metric measures (metrics/layout_metrics.h): no two items overlapping
-// beyond the tucks the file allows, and every footprint inside the floor
+// beyond the tucks the file allows (in 3-D, on: items included: a monitor
+// on a desk into a wall-hung TV is a collision the file's no_overlap
+// exempts and a metric counts), and every footprint inside the floor
 // (the base pose of an item every mode moves is checked by no mode, yet it
 // is the `location` an evaluator reads); every floor item's use side reachable
 // from the entry by a 0.52 m disc; no overlap at all, the tucked chairs

@@ -61,7 +61,7 @@ bool FitsIgnoring(const Scene& scene, const RoomModel& room, int i, const Vec2& 
                   const std::vector<int>& ignore) {
   const Item& it = scene.furniture[i];
   Box core{PoseFromFacing(p.x(), p.y(), facing), 0.5 * it.dimensions.x(), 0.5 * it.dimensions.z()};
-  if (BoxOutsideDepth(core, room.floor) > 0) return false;
+  if (BoxOutsideBy(core, room.floor, 0.0)) return false;
   Box b{core.pose, core.half_w + margin, core.half_d + margin};
   // Door swings and the floor just inside each door stay clear (T1 everywhere).
   if (it.bottom() < 1.0) {

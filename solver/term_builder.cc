@@ -118,13 +118,18 @@ struct Builder {
     }
   }
 
+  // With on_items (the check's), an on: item's terms move its support root.
+  bool Rug(int i) const { return scene.furniture[i].category == "rug"; }
   void NoOverlap() {
     auto items = TargetItems(*con, "targets", *ctx);
+    const bool on_items = con->Flag("on_items");
     for (size_t x = 0; x < items.size(); ++x)
       for (size_t y = x + 1; y < items.size(); ++y) {
         int i = items[x], j = items[y];
         const ItemGeom &a = layout->items[i], &b = layout->items[j];
-        if (a.overlap_exempt || b.overlap_exempt) continue;
+        if ((a.overlap_exempt || b.overlap_exempt) &&
+            !(on_items && !Rug(i) && !Rug(j) && poses->RootOf(i) != poses->RootOf(j)))
+          continue;
         const Item &ia = scene.furniture[i], &ib = scene.furniture[j];
         if (ia.placement.kind == PlacementKind::kCeiling || ib.placement.kind == PlacementKind::kCeiling) continue;
         if (std::min(a.top, b.top) - std::max(a.bottom, b.bottom) <= 1e-4) continue;
@@ -141,7 +146,8 @@ struct Builder {
     // Radiators as fixed boxes (the check's 3-D rule).
     for (int i : items) {
       const ItemGeom& a = layout->items[i];
-      if (a.overlap_exempt || scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
+      if (scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
+      if (a.overlap_exempt && !(on_items && !Rug(i))) continue;
       for (const HeatSource& h : room.heat_sources) {
         if (!h.SolidAcross(a.bottom, a.top)) continue;
         if (!Near(h.footprint.pose.center(), std::hypot(h.footprint.half_w, h.footprint.half_d), i)) continue;
@@ -363,15 +369,39 @@ struct Builder {
     // A shortest path hugs one side of each passage. Slide every interior
     // waypoint across the path to where the clearance peaks (the passage's
     // middle), so that the residuals push both sides apart.
+    // A waypoint that no mover can be Near after sliding (it moves at most
+    // kSlide) gets no term: it is not slid (the clearance queries of the
+    // slides were a tenth of a crowded room's solve, and a local solve frees
+    // only the items around one move).
+    constexpr double kSlide = 0.4;
+    auto any_mover_near = [&](const Vec2& q) {
+      for (int i : movers)
+        if (Near(q, 0.5 * w + kSlide, i)) return true;
+      return false;
+    };
+    // Each slide is across the path as planned (not as its neighbours were
+    // slid), so a skipped waypoint changes no other.
+    const std::vector<Vec2> planned = pts;
     for (size_t k = 1; k + 1 < pts.size(); ++k) {
-      Vec2 t = pts[k + 1] - pts[k - 1];
+      if (!any_mover_near(pts[k])) continue;
+      Vec2 t = planned[k + 1] - planned[k - 1];
       if (t.norm() < 1e-9) continue;
       Vec2 n(-t.y() / t.norm(), t.x() / t.norm());
-      double lo = -0.4, hi = 0.4;
+      // Golden-section search for the peak, to 0.1 mm: one clearance query
+      // per step (a ternary search took two, for 30 steps).
       auto f = [&](double u) { return cs.Clearance(pts[k] + u * n); };
-      for (int it = 0; it < 30; ++it) {
-        double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (f(m1) < f(m2)) lo = m1; else hi = m2;
+      constexpr double kInvPhi = 0.6180339887498949;
+      double lo = -kSlide, hi = kSlide;
+      double m1 = hi - kInvPhi * (hi - lo), m2 = lo + kInvPhi * (hi - lo);
+      double f1 = f(m1), f2 = f(m2);
+      while (hi - lo > 1e-4) {
+        if (f1 < f2) {
+          lo = m1, m1 = m2, f1 = f2;
+          m2 = lo + kInvPhi * (hi - lo), f2 = f(m2);
+        } else {
+          hi = m2, m2 = m1, f2 = f1;
+          m1 = hi - kInvPhi * (hi - lo), f1 = f(m1);
+        }
       }
       double u = 0.5 * (lo + hi);
       if (f(u) > f(0.0)) pts[k] += u * n;

@@ -354,6 +354,31 @@ TEST(VisualBalance, LShapeUsesThePolygonCentroid) {
   EXPECT_NEAR(r.measured, (1.0 / 6.0) / 2.0, 1e-9);
 }
 
+TEST(NoOverlap, OnItemsCountWithTheFlagButNotAgainstTheirOwnStack) {
+  // A monitor on the desk reaches 0.75 + 0.45 = 1.2 m; the TV above the desk
+  // hangs from 1.0 m and its box takes the monitor's back 5 cm: a collision
+  // the spec's no_overlap exempts (on: items) and a metric counts.
+  Json desk = Floor("desk", 0, -1.7, 1.2, 0.6, 0.75);
+  Json monitor = ItemAt("monitor", 0, 0.975, -1.75, 0.5, 0.45, 0.2);  // z -1.85 .. -1.65
+  monitor["placement"] = "on:desk";
+  Json lamp = ItemAt("lamp", 0.4, 0.85, -1.75, 0.2, 0.2, 0.2);        // on the desk too, clear of the TV
+  lamp["placement"] = "on:desk";
+  Json tv = ItemAt("tv", 0, 1.3, -1.85, 1.0, 0.6, 0.1);              // z -1.9 .. -1.8, y 1.0 .. 1.6
+  tv["placement"] = "wall";
+  tv["facing"] = 180;
+  Json rug = With(Floor("rug", 0, -1.5, 2.0, 1.0, 0.01), "category", "rug");
+  Json scene = SceneJson(Room4(), Json::array({desk, monitor, lamp, tv, rug}));
+  EXPECT_TRUE(CheckOne(scene, C("no_overlap", "S1")).pass());
+  CheckResult r = CheckOne(scene, C("no_overlap", "S1", {{"on_items", true}}));
+  EXPECT_TRUE(r.fail());
+  EXPECT_NEAR(r.measured, 0.05, 1e-9);
+  // Not the monitor on its desk, nor the two on one desk, nor the rug.
+  EXPECT_THAT(r.offenders, UnorderedElementsAre("monitor", "tv"));
+  // Hung 0.25 m higher, the TV clears it.
+  scene["furniture"][3]["location"][1] = 1.55;
+  EXPECT_TRUE(CheckOne(scene, C("no_overlap", "S1", {{"on_items", true}})).pass());
+}
+
 // ---------------------------------------------------------- the floor's area
 
 TEST(FloorAreaBound, TwentySquareMetresOfCratesDoNotFitSixteen) {
