@@ -40,7 +40,7 @@ class Polygon {
 // corner outside, or the depth of a reflex corner inside the box. 0 when the
 // box lies inside.
 double BoxOutsideDepth(const Box& box, const Polygon& floor);
-// BoxOutsideDepth(box, floor) > tolerance, stopping at the first part found
+// BoxOutsideDepth(box, floor) > tolerance (>= 0), stopping at the first part found
 // out by more: the lattice scans of zone witnesses and move targets ask it
 // of hundreds of boxes, most of them out at a corner.
 bool BoxOutsideBy(const Box& box, const Polygon& floor, double tolerance);

@@ -118,8 +118,9 @@ struct Builder {
     }
   }
 
-  // With on_items (the check's), an on: item's terms move its support root.
   bool Rug(int i) const { return scene.furniture[i].category == "rug"; }
+  // With on_items (the check's), an on: item counts too: its terms move
+  // its support root (its slot), and none is built within one stack.
   void NoOverlap() {
     auto items = TargetItems(*con, "targets", *ctx);
     const bool on_items = con->Flag("on_items");
