@@ -557,6 +557,11 @@ void ExpectBalancedByTheT5Stage(const Case& c, double time_limit_s) {
   ASSERT_TRUE(ResultOf(before, "balance").fail()) << ResultOf(before, "balance").detail;
   SolveOptions opt;
   opt.time_limit_s = time_limit_s;
+  // The hygiene goals below every tier: ranked right after T1 (the
+  // default), a circulation goal may trade the balance the stage reached
+  // (under a sanitizer's slower clock, the forty-box room ended 0.201 of
+  // its 0.2).
+  opt.hygiene_rank = 6;
   SolveResult r = SolveLayout(c.scene, c.room, c.set, opt);
   EXPECT_TRUE(r.after.t1_all_pass());
   EXPECT_TRUE(ResultOf(r.after, "balance").pass()) << ResultOf(r.after, "balance").detail;
