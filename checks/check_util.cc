@@ -111,6 +111,14 @@ bool CanBlockSightline(const Constraint& c, const CheckContext& ctx, int i, cons
   return true;
 }
 
+bool OverlapCounted(int i, int j, bool on_items, const CheckContext& ctx) {
+  const auto& f = ctx.scene.furniture;
+  const bool exempt = ctx.layout.items[i].overlap_exempt || (j >= 0 && ctx.layout.items[j].overlap_exempt);
+  if (!exempt) return true;
+  if (!on_items || f[i].category == "rug" || (j >= 0 && f[j].category == "rug")) return false;
+  return j < 0 || ctx.SupportRoot(i) != ctx.SupportRoot(j);
+}
+
 bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out) {
   switch (s.kind) {
     case SelectorKind::kPoint: *out = s.point; return true;

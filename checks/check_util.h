@@ -23,6 +23,13 @@ void AddOffender(CheckResult* r, const std::string& name);
 std::vector<int> TargetItems(const Constraint& c, const std::string& key, const CheckContext& ctx,
                              const std::string& default_selector = "all");
 
+// Whether a `no_overlap` counts the pair (i, j), or item i against a
+// radiator (j < 0): rugs and on: items are exempt, unless `on_items` counts
+// an on: item (never a rug, and never within one support stack, whose
+// relative places the solver keeps as the input has them). The check and
+// the solver's terms share it.
+bool OverlapCounted(int i, int j, bool on_items, const CheckContext& ctx);
+
 // A selector as one point: an item's footprint centre, a door's approach
 // point 0.5 m inside, a window's centre on the inner face, a zone's centre.
 bool SelectorPoint(const Selector& s, const CheckContext& ctx, Vec2* out);

@@ -16,18 +16,6 @@ double ItemPenetration(const ItemGeom& a, const ItemGeom& b) {
   return BoxBoxPenetration(a.box, b.box);
 }
 
-namespace {
-
-// With no_overlap's on_items: a pair an on: item is part of that is counted
-// (neither a rug, and not resting in one support stack, whose relative
-// places the solver keeps as the input has them).
-bool OnItemsPair(int i, int j, const CheckContext& ctx) {
-  const auto& f = ctx.scene.furniture;
-  return f[i].category != "rug" && f[j].category != "rug" && ctx.SupportRoot(i) != ctx.SupportRoot(j);
-}
-
-}  // namespace
-
 double ShapeDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   if (a.size() == 1 && b.size() == 1) return (a[0] - b[0]).norm();
   if (a.size() == 1) return PointConvexDistance(a[0], b);
@@ -91,7 +79,7 @@ CheckResult CheckNoOverlap(const Constraint& c, const CheckContext& ctx) {
     for (size_t y = x + 1; y < items.size(); ++y) {
       int i = items[x], j = items[y];
       const ItemGeom &a = ctx.layout.items[i], &b = ctx.layout.items[j];
-      if ((a.overlap_exempt || b.overlap_exempt) && !(on_items && OnItemsPair(i, j, ctx))) continue;
+      if (!OverlapCounted(i, j, on_items, ctx)) continue;
       const Item &ia = ctx.scene.furniture[i], &ib = ctx.scene.furniture[j];
       if (ia.placement.kind == PlacementKind::kCeiling || ib.placement.kind == PlacementKind::kCeiling) continue;
       bool allowed = false;
@@ -124,8 +112,7 @@ CheckResult CheckNoOverlap(const Constraint& c, const CheckContext& ctx) {
   // overlap one in 3-D (a chest swallowing a radiator 0.15 m up passed).
   for (int i : items) {
     const ItemGeom& a = ctx.layout.items[i];
-    if (ctx.scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
-    if (a.overlap_exempt && !(on_items && ctx.scene.furniture[i].category != "rug")) continue;
+    if (!OverlapCounted(i, -1, on_items, ctx) || ctx.scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
     for (const HeatSource& h : ctx.room.heat_sources) {
       if (!h.SolidAcross(a.bottom, a.top)) continue;
       double d = BoxBoxPenetration(a.box, h.footprint) + margin;

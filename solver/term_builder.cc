@@ -118,9 +118,8 @@ struct Builder {
     }
   }
 
-  bool Rug(int i) const { return scene.furniture[i].category == "rug"; }
-  // With on_items (the check's), an on: item counts too: its terms move
-  // its support root (its slot), and none is built within one stack.
+  // The pairs the check counts (OverlapCounted); an on: item's terms move
+  // its support root (its slot).
   void NoOverlap() {
     auto items = TargetItems(*con, "targets", *ctx);
     const bool on_items = con->Flag("on_items");
@@ -128,9 +127,7 @@ struct Builder {
       for (size_t y = x + 1; y < items.size(); ++y) {
         int i = items[x], j = items[y];
         const ItemGeom &a = layout->items[i], &b = layout->items[j];
-        if ((a.overlap_exempt || b.overlap_exempt) &&
-            !(on_items && !Rug(i) && !Rug(j) && poses->RootOf(i) != poses->RootOf(j)))
-          continue;
+        if (!OverlapCounted(i, j, on_items, *ctx)) continue;
         const Item &ia = scene.furniture[i], &ib = scene.furniture[j];
         if (ia.placement.kind == PlacementKind::kCeiling || ib.placement.kind == PlacementKind::kCeiling) continue;
         if (std::min(a.top, b.top) - std::max(a.bottom, b.bottom) <= 1e-4) continue;
@@ -147,8 +144,7 @@ struct Builder {
     // Radiators as fixed boxes (the check's 3-D rule).
     for (int i : items) {
       const ItemGeom& a = layout->items[i];
-      if (scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
-      if (a.overlap_exempt && !(on_items && !Rug(i))) continue;
+      if (!OverlapCounted(i, -1, on_items, *ctx) || scene.furniture[i].placement.kind == PlacementKind::kCeiling) continue;
       for (const HeatSource& h : room.heat_sources) {
         if (!h.SolidAcross(a.bottom, a.top)) continue;
         if (!Near(h.footprint.pose.center(), std::hypot(h.footprint.half_w, h.footprint.half_d), i)) continue;
